@@ -1,0 +1,208 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(active_jammer_localization)
+
+# MRPT 2 requires C++17.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+# catkin's Python scripts need Debian's interpreter, not a pyenv one that may be first on PATH.
+if(NOT PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python used by catkin")
+endif()
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp tf2 tf2_ros std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs message_generation)
+find_package(Eigen3 REQUIRED)
+find_package(octomap REQUIRED)
+find_package(ompl REQUIRED)
+find_package(mrpt-maps REQUIRED)
+find_package(mrpt-ros1bridge REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(assimp REQUIRED)
+find_package(NLopt QUIET)
+find_package(Threads REQUIRED)
+find_package(Osmium QUIET)
+find_package(EXPAT QUIET)
+find_package(ZLIB QUIET)
+find_package(BZip2 QUIET)
+
+# ---------------------------------------------------------------------------------------------------------------------
+# Messages and services: every file in msg/ and srv/.
+file(GLOB AJL_MSG_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/msg CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/msg/*.msg)
+file(GLOB AJL_SRV_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/srv CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/srv/*.srv)
+if(AJL_MSG_FILES)
+  add_message_files(FILES ${AJL_MSG_FILES})
+endif()
+if(AJL_SRV_FILES)
+  add_service_files(FILES ${AJL_SRV_FILES})
+endif()
+if(AJL_MSG_FILES OR AJL_SRV_FILES)
+  generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs)
+endif()
+
+# Core modules in dependency order: module name, then the core modules it uses.
+set(AJL_MODULES world field gp acquisition planning localization)
+set(AJL_DEPS_world "")
+set(AJL_DEPS_field world)
+set(AJL_DEPS_gp "")
+set(AJL_DEPS_acquisition gp)
+set(AJL_DEPS_planning world)
+set(AJL_DEPS_localization world field gp acquisition planning)
+
+set(AJL_CORE_LIBRARIES "")
+foreach(m ${AJL_MODULES})
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${m}/*.cpp)
+  if(_src)
+    list(APPEND AJL_CORE_LIBRARIES ${PROJECT_NAME}_${m})
+  endif()
+endforeach()
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${AJL_CORE_LIBRARIES} ${PROJECT_NAME}_ros
+  CATKIN_DEPENDS roscpp tf2 tf2_ros std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs message_runtime
+  DEPENDS EIGEN3 OCTOMAP OMPL)
+
+# ---------------------------------------------------------------------------------------------------------------------
+# The core stays ROS-free (STYLE.md): refuse to configure if a core file includes ROS headers.
+foreach(m ${AJL_MODULES})
+  file(GLOB_RECURSE _core_files ${CMAKE_CURRENT_SOURCE_DIR}/src/${m}/*
+       ${CMAKE_CURRENT_SOURCE_DIR}/include/${PROJECT_NAME}/${m}/*)
+  foreach(f ${_core_files})
+    file(STRINGS ${f} _bad REGEX "#include [<\"](ros/|tf2_ros/|tf2/|[a-z_]*_msgs/|cv_bridge|mrpt/ros1bridge)")
+    if(_bad)
+      message(FATAL_ERROR "Core file ${f} includes ROS headers (${_bad}); keep ROS in src/ros.")
+    endif()
+  endforeach()
+endforeach()
+
+set(AJL_SYSTEM_INCLUDES ${EIGEN3_INCLUDE_DIR} ${OCTOMAP_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
+if(Osmium_FOUND)
+  list(APPEND AJL_SYSTEM_INCLUDES ${OSMIUM_INCLUDE_DIRS})
+endif()
+
+# Third-party libraries each core module links.
+set(AJL_EXT_world ${OCTOMAP_LIBRARIES} mrpt::maps yaml-cpp assimp::assimp)
+if(EXPAT_FOUND AND ZLIB_FOUND AND BZIP2_FOUND)
+  list(APPEND AJL_EXT_world ${EXPAT_LIBRARIES} ${ZLIB_LIBRARIES} ${BZIP2_LIBRARIES} Threads::Threads)
+endif()
+set(AJL_EXT_field "")
+set(AJL_EXT_gp Threads::Threads)
+if(NLopt_FOUND)
+  list(APPEND AJL_EXT_gp NLopt::nlopt)
+endif()
+set(AJL_EXT_acquisition "")
+set(AJL_EXT_planning ${OMPL_LIBRARIES})
+set(AJL_EXT_localization Threads::Threads)
+
+foreach(m ${AJL_MODULES})
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${m}/*.cpp)
+  if(NOT _src)
+    continue()
+  endif()
+  add_library(${PROJECT_NAME}_${m} ${_src})
+  target_include_directories(${PROJECT_NAME}_${m} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_include_directories(${PROJECT_NAME}_${m} SYSTEM PUBLIC ${AJL_SYSTEM_INCLUDES})
+  set(_deps "")
+  foreach(d ${AJL_DEPS_${m}})
+    if(TARGET ${PROJECT_NAME}_${d})
+      list(APPEND _deps ${PROJECT_NAME}_${d})
+    endif()
+  endforeach()
+  target_link_libraries(${PROJECT_NAME}_${m} PUBLIC ${_deps} ${AJL_EXT_${m}})
+  if(Osmium_FOUND AND m STREQUAL "world")
+    target_compile_definitions(${PROJECT_NAME}_${m} PRIVATE AJL_HAVE_OSMIUM=1)
+  endif()
+  install(TARGETS ${PROJECT_NAME}_${m}
+          ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+          LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+          RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+endforeach()
+
+# Everything ROS-free in one interface target, for tools and tests that want the whole core.
+add_library(${PROJECT_NAME}_core INTERFACE)
+target_link_libraries(${PROJECT_NAME}_core INTERFACE ${AJL_CORE_LIBRARIES})
+
+# ---------------------------------------------------------------------------------------------------------------------
+# Thin ROS layer: src/ros/*.cpp -> ${PROJECT_NAME}_ros, src/nodes/<exe>.cpp -> one executable per node.
+file(GLOB AJL_ROS_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/*.cpp)
+if(AJL_ROS_SRC)
+  add_library(${PROJECT_NAME}_ros ${AJL_ROS_SRC})
+  target_include_directories(${PROJECT_NAME}_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CATKIN_DEVEL_PREFIX}/include)
+  target_include_directories(${PROJECT_NAME}_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_core ${catkin_LIBRARIES} mrpt::ros1bridge)
+  add_dependencies(${PROJECT_NAME}_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+  install(TARGETS ${PROJECT_NAME}_ros
+          ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+          LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+          RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+endif()
+
+file(GLOB AJL_NODE_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/*.cpp)
+set(AJL_NODE_TARGETS "")
+foreach(f ${AJL_NODE_SRC})
+  get_filename_component(exe ${f} NAME_WE)
+  add_executable(${exe} ${f})
+  target_link_libraries(${exe} ${PROJECT_NAME}_ros)
+  add_dependencies(${exe} ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+  list(APPEND AJL_NODE_TARGETS ${exe})
+endforeach()
+
+# ROS-free command-line tools: src/tools/<exe>.cpp, linked against the core only (they run without a master).
+file(GLOB AJL_TOOL_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/*.cpp)
+set(AJL_TOOL_TARGETS "")
+foreach(f ${AJL_TOOL_SRC})
+  get_filename_component(exe ${f} NAME_WE)
+  add_executable(${exe} ${f})
+  target_link_libraries(${exe} ${PROJECT_NAME}_core)
+  list(APPEND AJL_TOOL_TARGETS ${exe})
+endforeach()
+
+install(TARGETS ${AJL_NODE_TARGETS} ${AJL_TOOL_TARGETS} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+foreach(d launch config rviz maps)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d})
+    install(DIRECTORY ${d} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+  endif()
+endforeach()
+file(GLOB AJL_PY_SCRIPTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/*.py)
+if(AJL_PY_SCRIPTS)
+  catkin_install_python(PROGRAMS ${AJL_PY_SCRIPTS} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
+
+# ---------------------------------------------------------------------------------------------------------------------
+# Tests: test/<module>/test_*.cpp -> one gtest binary per module; test/ros/<name>.test + <name>.cpp -> rostest.
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  set(AJL_TEST_DEFS TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
+                    AJL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  foreach(m ${AJL_MODULES})
+    file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/${m}/test_*.cpp)
+    if(_tests AND TARGET ${PROJECT_NAME}_${m})
+      catkin_add_gtest(test_${m} ${_tests} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_main.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      target_include_directories(test_${m} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
+      target_link_libraries(test_${m} ${PROJECT_NAME}_${m} ${PROJECT_NAME}_core)
+      target_compile_definitions(test_${m} PRIVATE ${AJL_TEST_DEFS})
+    endif()
+  endforeach()
+
+  file(GLOB _rostests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/*.test)
+  foreach(t ${_rostests})
+    get_filename_component(name ${t} NAME_WE)
+    set(cpp ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/${name}.cpp)
+    if(EXISTS ${cpp})
+      add_rostest_gtest(${name} test/ros/${name}.test ${cpp})
+      target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CATKIN_DEVEL_PREFIX}/include)
+      target_include_directories(${name} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+      target_link_libraries(${name} ${PROJECT_NAME}_core ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+      target_compile_definitions(${name} PRIVATE ${AJL_TEST_DEFS})
+      add_dependencies(${name} ${AJL_NODE_TARGETS} ${AJL_TOOL_TARGETS} ${${PROJECT_NAME}_EXPORTED_TARGETS})
+    else()
+      add_rostest(test/ros/${name}.test DEPENDENCIES ${AJL_NODE_TARGETS} ${AJL_TOOL_TARGETS})
+    endif()
+  endforeach()
+endif()
