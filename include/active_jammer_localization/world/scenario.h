@@ -4,6 +4,7 @@
 
 #include <array>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,28 @@ struct Scenario
   std::string source;
   std::vector<std::string> warnings;  //!< e.g. unknown keys, ignored
 };
+
+/**
+ * @brief Malformed or inconsistent scenario input. what() names the file and the key and/or line, e.g.
+ *        "/data/s/heights.csv:17: expected 3 columns, got 2".
+ */
+class ScenarioError : public std::runtime_error
+{
+public:
+  explicit ScenarioError(const std::string& message) : std::runtime_error(message) {}
+};
+
+/**
+ * @brief Read an `ajl-scenario/1` scenario.yaml (SCENARIO_FORMAT.md).
+ *
+ * Only the YAML is parsed here; rasters and meshes are read by WorldModel. Referenced files must exist.
+ * Unknown keys are ignored and listed in Scenario::warnings.
+ * @param[in] dir_or_yaml scenario directory (containing scenario.yaml) or the path of the YAML file itself
+ * @return the scenario with all paths made absolute
+ * @throw ScenarioError on a missing file, malformed YAML, a wrong `format`, a missing required key or a
+ *        value of the wrong type/range (message names file, key and line)
+ */
+Scenario loadScenario(const std::string& dir_or_yaml);
 
 }  // namespace world
 }  // namespace active_jammer_localization
