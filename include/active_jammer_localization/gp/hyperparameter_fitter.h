@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef ACTIVE_JAMMER_LOCALIZATION_GP_HYPERPARAMETER_FITTER_H
+#define ACTIVE_JAMMER_LOCALIZATION_GP_HYPERPARAMETER_FITTER_H
+
+#include <random>
+
+#include <Eigen/Dense>
+
+#include "active_jammer_localization/gp/gp_regressor.h"
+
+namespace active_jammer_localization
+{
+namespace gp
+{
+/** @brief Settings of the LML maximisation and of the online update policy. Defaults in brackets. */
+struct FitParams
+{
+  int restarts = 3;            //!< random restarts on top of the warm start, for a cold fit [3]
+  int warm_restarts = 1;       //!< random restarts of a periodic refit in the loop (SequentialGp) [1]
+  unsigned int seed = 1;       //!< seed of the restart generator [1]
+  int max_iterations = 100;    //!< L-BFGS-B iterations per start [100]
+  double gradient_tolerance = 1e-5;  //!< projected-gradient tolerance, relative [1e-5]
+  int refit_every = 5;         //!< SequentialGp: re-optimise every k-th update, incremental in between [5]
+  int min_points = 2;          //!< fewer readings: no optimisation (hyperparameters kept) [2]
+};
+
+struct FitResult
+{
+  bool optimized = false;      //!< false if skipped (too few points) or every start failed
+  double lml = 0.0;            //!< LML reached (standardised targets)
+  int starts = 0;
+  int failed_starts = 0;       //!< starts that threw / ended non-finite (logged here, not fatal)
+  int evaluations = 0;         //!< LML+gradient evaluations, all starts
+  Eigen::VectorXd hyperparameters;
+};
+
+/**
+ * @brief Maximises the LML of a GpRegressor over its hyperparameter box with L-BFGS-B (LBFGSpp),
+ *        from the current hyperparameters (warm start) plus `restarts` seeded random starts; the best
+ *        optimum is kept and the regressor is left conditioned on it.
+ */
+class HyperparameterFitter
+{
+public:
+  explicit HyperparameterFitter(const FitParams& params = FitParams()) : params_(params), rng_(params.seed) {}
+
+  /** @brief Optimise with `restarts` random starts drawn from rng. */
+  FitResult fit(GpRegressor& gp, int restarts, std::mt19937& rng) const;
+  /** @brief Optimise with params().restarts starts drawn from the fitter's own seeded generator. */
+  FitResult fit(GpRegressor& gp);
+
+  const FitParams& params() const { return params_; }
+
+private:
+  FitParams params_;
+  std::mt19937 rng_;
+};
+
+}  // namespace gp
+}  // namespace active_jammer_localization
+
+#endif  // ACTIVE_JAMMER_LOCALIZATION_GP_HYPERPARAMETER_FITTER_H
