@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef ACTIVE_JAMMER_LOCALIZATION_PLANNING_AUCB_STAR_PLANNER_H
+#define ACTIVE_JAMMER_LOCALIZATION_PLANNING_AUCB_STAR_PLANNER_H
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+#include <ompl/util/ClassForward.h>
+
+#include "active_jammer_localization/planning/grid_search.h"
+#include "active_jammer_localization/planning/grid_state_space.h"
+#include "active_jammer_localization/planning/types.h"
+
+namespace active_jammer_localization
+{
+namespace planning
+{
+/** @brief Result of AucbStarPlanner::planCells. */
+struct CellPlan
+{
+  PlanStatus status = PlanStatus::kOk;
+  std::string message;           //!< human-readable note for degenerate cases (empty when kOk)
+  IndexPath path;                //!< F indices, start .. goal (just {start} when nothing to move)
+  int goal = -1;                 //!< F index actually planned to (may differ from the request, see status)
+  double cost = 0.0;             //!< sum of edge costs c(x, x') along path (objective units)
+  double length_m = 0.0;         //!< metric length of path [m]
+  std::size_t expansions = 0;    //!< vertices expanded by the search
+};
+
+OMPL_CLASS_FORWARD(AucbStarPlanner);
+
+/**
+ * @brief A-UCB* (paper Sec. 3.3): exact A* over the feasible grid with the acquisition-aware edge cost.
+ *
+ * An ompl::base::Planner: use it through SimpleSetup::setPlanner or directly. It needs a SpaceInformation whose
+ * space is a GridStateSpace (makeGridSpaceInformation). The cost model is the problem's objective opt_:
+ * - an AcquisitionCostObjective is evaluated through its per-cell cost factors (the same numbers its motionCost
+ *   returns) with the octile bound minCostFactor() * octile distance as heuristic (consistent on the grid graph,
+ *   and at least the objective's motionCostHeuristic);
+ * - any other objective goes through opt_->motionCost / combineCosts / isCostBetterThan / motionCostHeuristic
+ *   on states preallocated at the cell centres.
+ * Without an objective in the problem definition setup() uses an AcquisitionCostObjective built from
+ * setAcquisition() and the lambda parameters, or path length when no acquisition was given.
+ *
+ * Parameters (params()): lambda_len "0.:0.01:100.", lambda_info "0.:0.01:100.", budget_steps "1:1:1000000" (a double;
+ * "inf" = no cut) and connectivity "4:4:8". With a finite budget_steps, solve() adds the path cut at that many
+ * grid steps as an approximate solution when the goal lies beyond the budget.
+ *
+ * The search buffers are allocated once per graph and reused by every solve()/planCells() call (generation
+ * counters); clear() forgets the last search, freeMemory() (also in the destructor) releases everything.
+ */
+class AucbStarPlanner : public ompl::base::Planner
+{
+public:
+  explicit AucbStarPlanner(const ompl::base::SpaceInformationPtr& si, const std::string& name = "AUCBStar");
+  ~AucbStarPlanner() override;
+
+  void setup() override;
+  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  void clear() override;
+  void getPlannerData(ompl::base::PlannerData& data) const override;
+
+  /**
+   * @brief Direct fast API for the BO loop: optimal A-UCB* path between two F cells, no OMPL states.
+   *
+   * Uses the planner's lambda_len, lambda_info and connectivity (budget_steps is NOT applied here; see
+   * cutPath()). Degenerate requests are handled, never thrown: start == goal gives path {start} with kTargetIsStart
+   * (callers wanting a re-target use the strategies), goal outside F (-1 or out of range) is snapped to the F cell
+   * nearest to goal_cell when given, else to the argmax, and an unreachable goal (4-connectivity only) plans to
+   * the best-acquisition reachable cell.
+   * @param[in] start F index of the start
+   * @param[in] goal F index of the goal, or -1
+   * @param[in] acquisition one value per F index, raw or normalised
+   * @param[in] goal_cell cell used to snap an invalid goal (optional)
+   * @throw std::invalid_argument on a size mismatch, non-finite acquisition or invalid lambdas
+   */
+  CellPlan planCells(int start, int goal, const FeasibleVector& acquisition, const world::Cell* goal_cell = nullptr);
+
+  /** @brief Acquisition used by setup() to build the default objective (one value per F index). */
+  void setAcquisition(const FeasibleVector& acquisition);
+
+  void setLambdaLen(double v);  //!< @throw std::invalid_argument when negative or not finite
+  double getLambdaLen() const { return lambda_len_; }
+  void setLambdaInfo(double v);  //!< @throw std::invalid_argument when negative or not finite
+  double getLambdaInfo() const { return lambda_info_; }
+  void setBudgetSteps(double v);  //!< @throw std::invalid_argument when < 1 or NaN; inf = no cut
+  double getBudgetSteps() const { return budget_steps_; }
+  void setConnectivity(int c);  //!< @throw std::invalid_argument unless 4 or 8
+  int getConnectivity() const { return connectivity_; }
+
+  const GridGraphConstPtr& graph() const { return graph_; }
+  /** @brief The search core (read access to the last search tree). */
+  const GridSearch& search() const { return search_; }
+
+protected:
+  void freeMemory();
+
+private:
+  void allocateCellStates();
+
+  GridGraphConstPtr graph_;
+  const GridStateSpace* space_ = nullptr;
+  GridSearch search_;
+  FeasibleVector acquisition_;         // for the default objective
+  FeasibleVector factor_;              // per-cell cost factors of planCells (reused buffer)
+  std::vector<ompl::base::State*> cell_states_;  // generic-objective path: one state per F cell
+  mutable std::vector<ompl::base::State*> exported_states_;  // owned states handed to PlannerData
+  double lambda_len_ = 1.0;
+  double lambda_info_ = 0.5;
+  double budget_steps_ = kInfiniteBudget;
+  int connectivity_ = 8;
+};
+
+}  // namespace planning
+}  // namespace active_jammer_localization
+
+#endif  // ACTIVE_JAMMER_LOCALIZATION_PLANNING_AUCB_STAR_PLANNER_H
