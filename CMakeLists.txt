@@ -87,6 +87,12 @@ endif()
 
 # Third-party libraries each core module links.
 set(AJL_EXT_world ${OCTOMAP_LIBRARIES} mrpt::maps yaml-cpp assimp::assimp)
+if(NOT Osmium_FOUND)  # Debian's header-only libosmium ships no CMake config
+  find_path(AJL_OSMIUM_INCLUDE_DIR osmium/osm.hpp)
+  if(AJL_OSMIUM_INCLUDE_DIR AND EXPAT_FOUND AND ZLIB_FOUND AND BZIP2_FOUND)
+    set(Osmium_FOUND TRUE)
+  endif()
+endif()
 if(EXPAT_FOUND AND ZLIB_FOUND AND BZIP2_FOUND)
   list(APPEND AJL_EXT_world ${EXPAT_LIBRARIES} ${ZLIB_LIBRARIES} ${BZIP2_LIBRARIES} Threads::Threads)
 endif()
