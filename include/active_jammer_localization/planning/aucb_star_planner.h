@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/Planner.h>
 #include <ompl/util/ClassForward.h>
 
@@ -99,11 +100,14 @@ protected:
 
 private:
   void allocateCellStates();
+  void invalidateOwnObjective();
 
   GridGraphConstPtr graph_;
   const GridStateSpace* space_ = nullptr;
   GridSearch search_;
   FeasibleVector acquisition_;         // for the default objective
+  ompl::base::OptimizationObjectivePtr opt_;            // the objective in use (set by setup())
+  ompl::base::OptimizationObjectivePtr own_objective_;  // the objective setup() built from acquisition_
   FeasibleVector factor_;              // per-cell cost factors of planCells (reused buffer)
   std::vector<ompl::base::State*> cell_states_;  // generic-objective path: one state per F cell
   mutable std::vector<ompl::base::State*> exported_states_;  // owned states handed to PlannerData

@@ -35,6 +35,7 @@ struct SearchOutcome
  * A Policy provides the costs:
  *   double edge(int from, int to, bool diagonal) const;  // cost of the step, > 0
  *   double heuristic(int k) const;                       // consistent lower bound of cost-to-goal
+ *   double identity() const;                             // cost of the empty path, usually 0
  *   double combine(double a, double b) const;            // usually a + b
  *   bool better(double a, double b) const;               // usually a < b
  */
@@ -90,9 +91,9 @@ public:
 
     Node& s = nodes_[start];
     s.seen = generation_;
-    s.g = 0.0;
+    s.g = policy.identity();
     s.parent = -1;
-    push(HeapItem{policy.heuristic(start), 0.0, start}, policy);
+    push(HeapItem{policy.combine(s.g, policy.heuristic(start)), s.g, start}, policy);
 
     while (!heap_.empty())
     {
