@@ -26,7 +26,7 @@ struct GpParams
   double alpha = 1e-10;          //!< fixed extra diagonal, as scikit-learn's alpha [1e-10]
   bool standardize = true;       //!< y_std = (y - mean) / std at every fit() (the paper) [true]
   double jitter_start = 1e-10;   //!< first jitter added on Cholesky failure, relative to mean(diag K) [1e-10]
-  int jitter_steps = 8;          //!< jitter x 10 per step, then LDLT [8]
+  int jitter_steps = 8;          //!< jitter x 10 per step, then eigenvalue clamping [8]
 };
 
 /** @brief How the last factorisation of K + noise succeeded. */
@@ -35,7 +35,7 @@ enum class Decomposition
   kNone,       //!< no data
   kLlt,        //!< plain Cholesky
   kLltJitter,  //!< Cholesky after adding jitter (FactorStatus::jitter)
-  kLdlt,       //!< robust LDL^T fallback (clamped pivots); incremental updates then refactor fully
+  kEigenClamp, //!< last resort: eigenvalues clamped to jitter_max, then Cholesky of the repaired matrix
 };
 
 struct FactorStatus
@@ -151,6 +151,8 @@ private:
   void applyHyperparameters(const Eigen::VectorXd& h);
   Eigen::VectorXd noiseDiagonal(const Eigen::VectorXd& w) const;
   void condition();
+  /** @brief Factorise A in place into its lower Cholesky factor with jitter escalation; returns the status. */
+  FactorStatus factorize(Eigen::MatrixXd& A) const;
 
   KernelPtr kernel_;
   MeanFunctionPtr mean_;
@@ -163,7 +165,7 @@ private:
 
   // Conditioned state.
   Eigen::MatrixXd L_;             //!< lower Cholesky factor of K + D (LLT paths)
-  Eigen::LDLT<Eigen::MatrixXd> ldlt_;  //!< used when decomposition == kLdlt
+  Eigen::MatrixXd L_inv_;         //!< L^-1 (lower), makes the batched variance a triangular matrix product
   Eigen::VectorXd alpha_;         //!< (K + D)^-1 (y_std - m)
   double lml_ = 0.0;
   FactorStatus factor_status_;

@@ -78,6 +78,7 @@ private:
   double gamma_ = 2.5;
   Eigen::VectorXd lower_, upper_;
   Eigen::MatrixXd candidates_;  //!< n x 2
+  bool initialized_ = false;    //!< params set from data at least once
 };
 
 }  // namespace gp

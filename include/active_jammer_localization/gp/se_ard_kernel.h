@@ -57,6 +57,11 @@ public:
   Eigen::VectorXd contractGradient(const KernelWorkspace& ws, const Eigen::MatrixXd& W) const override;
   SpectralFeatures spectralFeatures(int M, std::mt19937& rng) const override;
 
+  /** @brief Building blocks for sums of kernels: Gram matrix from squared differences, and its contraction. */
+  Eigen::MatrixXd gramFromSqDiff(const std::vector<Eigen::MatrixXd>& sq_diff) const;
+  Eigen::VectorXd contractTerm(const std::vector<Eigen::MatrixXd>& sq_diff, const Eigen::MatrixXd& K,
+                               const Eigen::MatrixXd& W) const;
+
   double variance() const { return variance_; }
   const Eigen::VectorXd& lengthscales() const { return lengthscales_; }
 
