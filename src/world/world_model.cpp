@@ -82,6 +82,25 @@ int countObstacleComponents(const GridGeometry& g, const std::vector<std::uint8_
   return count;
 }
 
+/** Cells where the columns' obstacles (roof above ground + min_h over the cell) differ from the height raster's. */
+std::size_t countDisagreements(const ColumnRaster& columns, const GridGeometry& g, const std::vector<float>& heights,
+                               double ground_z, double min_h)
+{
+  std::vector<std::uint8_t> mesh(g.cellCount(), 0);
+  for (int j = 0; j < columns.ny; ++j)
+    for (int i = 0; i < columns.nx; ++i)
+    {
+      const float top = columns.top[static_cast<std::size_t>(j) * columns.nx + i];
+      const Cell c = g.cellAt(columns.centerX(i), columns.centerY(j));
+      if (top - ground_z > min_h && g.contains(c))
+        mesh[g.linear(c)] = 1;
+    }
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < mesh.size(); ++k)
+    n += (mesh[k] != 0) != (heights[k] > min_h) ? 1 : 0;
+  return n;
+}
+
 double octreeResolution(const WorldParams& p, const GridGeometry& g)
 {
   return p.octree_resolution_m > 0.0 ? p.octree_resolution_m : 0.5 * g.resolution;
@@ -167,6 +186,14 @@ WorldModel WorldModel::fromScenario(const Scenario& scenario, const WorldParams&
         columns = columnsFromMesh(path, g, res_o, min_z);
         w.ground_z_ = std::isnan(params.ground_z_m) ? min_z : params.ground_z_m;
         timer.lap("mesh import + rasterise");
+      }
+      if (have_heights)
+      {
+        // SCENARIO_FORMAT.md: heights.csv wins; a disagreement is worth a warning, never a refusal.
+        const std::size_t n = countDisagreements(columns, g, w.heights_, w.ground_z_, params.obstacle_min_height_m);
+        if (n > 0)
+          w.warnings_.push_back(path + " and " + scenario.heights_path + " disagree on " + std::to_string(n) +
+                                " of " + std::to_string(g.cellCount()) + " obstacle cells; heights.csv is used");
       }
       if (params.build_octree || !have_heights)
       {
@@ -254,10 +281,12 @@ void WorldModel::finish()
   timer.lap("height feature");
 
   auto grid = std::make_shared<mrpt::maps::COccupancyGridMap2D>();
-  // MRPT sizes the grid from float extents; keep our cell counts by construction from the raster.
-  grid->setSize(static_cast<float>(g.origin_x), static_cast<float>(g.origin_x + g.width()),
-                static_cast<float>(g.origin_y), static_cast<float>(g.origin_y + g.height()),
-                static_cast<float>(g.resolution), 1.0f);
+  // MRPT rounds each float extent to a multiple of the resolution, which can add a cell when the origin is not
+  // one; snap the origin ourselves so both extents are exact multiples and nx, ny are kept.
+  const double x0 = g.resolution * std::round(g.origin_x / g.resolution);
+  const double y0 = g.resolution * std::round(g.origin_y / g.resolution);
+  grid->setSize(static_cast<float>(x0), static_cast<float>(x0 + g.width()), static_cast<float>(y0),
+                static_cast<float>(y0 + g.height()), static_cast<float>(g.resolution), 1.0f);
   if (static_cast<int>(grid->getSizeX()) != g.nx || static_cast<int>(grid->getSizeY()) != g.ny)
     throw std::runtime_error("WorldModel: MRPT grid is " + std::to_string(grid->getSizeX()) + " x " +
                              std::to_string(grid->getSizeY()) + " cells, expected " + std::to_string(g.nx) + " x " +

@@ -77,6 +77,23 @@ TEST(WorldModel, MeshAndHeightsImportGiveTheSameObstacleGrid)
   }
 }
 
+TEST(WorldModel, HeightsWinOverADisagreeingMeshWithAWarning)
+{
+  TempDir d;
+  const auto g = ajl_test::grid(10, 10);
+  const std::vector<Box> boxes = {{4, 4, 8, 8, 0, 10}};
+  world::writeRasterCsv(d.file("heights.csv"), g, "height_m", ajl_test::boxHeights(g, boxes));
+  ajl_test::writeBoxMesh(d.file("b.ply"), {{4, 4, 10, 8, 0, 10}}, false);  // one cell column wider
+  ajl_test::writeText(d.file("scenario.yaml"), ajl_test::scenarioYaml(g, "heights: heights.csv\nbuildings: b.ply\n"));
+  const world::WorldModel w = world::WorldModel::load(d.path());
+  EXPECT_TRUE(w.isObstacle({3, 3}));
+  EXPECT_FALSE(w.isObstacle({4, 3}));
+  ASSERT_EQ(w.warnings().size(), 1u);
+  EXPECT_NE(w.warnings()[0].find("disagree on 2 of 100"), std::string::npos) << w.warnings()[0];
+  ASSERT_TRUE(w.octree());
+  EXPECT_NE(w.octree()->search(9.5, 5.5, 5.5), nullptr);  // the OctoMap still comes from the mesh
+}
+
 TEST(WorldModel, FromOctomapProjectsBoxesAndExcludesCourtyard)
 {
   const auto g = ajl_test::grid(8, 8);
@@ -115,6 +132,19 @@ TEST(WorldModel, MrptGridStoresFreeProbability)
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i)
       EXPECT_EQ(m.getCell(i, j) < 0.5f, w.isObstacle({i, j})) << i << "," << j;
+}
+
+TEST(WorldModel, MrptGridKeepsCellCountsForAnyOrigin)
+{
+  for (double ox : {-3.0, -1.0, -0.5, 0.3, 1.0, 7.0, 1001.0})
+  {
+    TempDir d;
+    const auto g = ajl_test::grid(7, 5, 2.0, ox, -ox);
+    ajl_test::writeHeightsScenario(d.path(), g, std::vector<double>(35, 0.0));
+    const world::WorldModel w = world::WorldModel::load(d.path());
+    EXPECT_EQ(static_cast<int>(w.occupancyGrid().getSizeX()), 7) << ox;
+    EXPECT_EQ(static_cast<int>(w.occupancyGrid().getSizeY()), 5) << ox;
+  }
 }
 
 TEST(WorldModel, FeaturesAreNormalisedGridCoordinatesAndHeight)
