@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef ACTIVE_JAMMER_LOCALIZATION_FIELD_MEASUREMENT_SIMULATOR_H
+#define ACTIVE_JAMMER_LOCALIZATION_FIELD_MEASUREMENT_SIMULATOR_H
+
+#include <cstdint>
+#include <optional>
+#include <random>
+
+#include "active_jammer_localization/field/field_map.h"
+#include "active_jammer_localization/world/scenario.h"
+
+namespace active_jammer_localization
+{
+namespace field
+{
+/** @brief How readings are simulated: y = max(f(x), floor) + N(0, noise_variance) (DESIGN.md). */
+struct MeasurementParams
+{
+  /** @brief Variance of the additive Gaussian noise [dB^2]; default 2.5 (paper). Must be >= 0. */
+  double noise_variance = 2.5;
+  /** @brief Receiver floor [dBm]; absent = no floor. */
+  std::optional<double> floor_dbm;
+
+  /** @brief Copy noise variance and floor from a scenario's `measurement` block. */
+  static MeasurementParams fromScenario(const world::MeasurementSpec& spec);
+};
+
+/** @brief One simulated reading. */
+struct Reading
+{
+  double x = 0.0;             //!< map-frame x where the reading was asked for [m]
+  double y = 0.0;             //!< map-frame y [m]
+  world::Cell cell;           //!< grid cell of (x, y)
+  double rss_dbm = 0.0;       //!< noisy reading [dBm]
+  double variance = 0.0;      //!< noise variance the reading was drawn with [dB^2]
+  double expected_dbm = 0.0;  //!< max(f(cell), floor), the noise-free reading [dBm]
+  bool at_floor = false;      //!< f(cell) <= floor (a censored reading: the true power is at or below the floor)
+};
+
+/**
+ * @brief Noisy RSS readings from a FieldMap, reproducible from a seed.
+ *
+ * The simulator owns an std::mt19937_64 seeded in the constructor (or reseed()); the const overloads taking an
+ * external generator let callers share one generator per trial. Off-map or inside-obstacle requests throw.
+ */
+class MeasurementSimulator
+{
+public:
+  /**
+   * @param[in] field true field (shared, must not be null)
+   * @param[in] params noise variance and floor
+   * @param[in] seed seed of the internal generator
+   * @throw std::invalid_argument when field is null or empty, or noise_variance is negative or not finite
+   */
+  MeasurementSimulator(FieldMapConstPtr field, const MeasurementParams& params, std::uint64_t seed);
+
+  /** @brief Restart the internal generator: the same seed gives the same reading sequence. */
+  void reseed(std::uint64_t seed) { rng_.seed(seed); }
+
+  /**
+   * @brief Noise-free reading max(f(c), floor) at a free cell [dBm].
+   * @throw std::out_of_range off the grid; std::invalid_argument inside an obstacle
+   */
+  double expected(const world::Cell& c) const;
+
+  /** @brief Noisy reading at a free cell, drawn from the internal generator. @throw as expected() */
+  Reading readCell(const world::Cell& c);
+  /** @brief Noisy reading at the cell holding map-frame (x, y) [m]. @throw as expected() */
+  Reading readAt(double x, double y);
+
+  /** @brief Same as readCell() with an external generator. @throw as expected() */
+  Reading readCell(const world::Cell& c, std::mt19937_64& rng) const;
+  /** @brief Same as readAt() with an external generator. @throw as expected() */
+  Reading readAt(double x, double y, std::mt19937_64& rng) const;
+
+  const MeasurementParams& params() const { return params_; }
+  const FieldMap& field() const { return *field_; }
+
+private:
+  Reading make(double x, double y, const world::Cell& c, std::mt19937_64& rng) const;
+
+  FieldMapConstPtr field_;
+  MeasurementParams params_;
+  std::mt19937_64 rng_;
+};
+
+}  // namespace field
+}  // namespace active_jammer_localization
+
+#endif  // ACTIVE_JAMMER_LOCALIZATION_FIELD_MEASUREMENT_SIMULATOR_H

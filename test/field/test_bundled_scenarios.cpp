@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Checks on the ray-traced scenarios shipped in maps/ (read through the world module, as every user does).
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "active_jammer_localization/field/field_map.h"
+#include "active_jammer_localization/field/propagation_model.h"
+#include "active_jammer_localization/world/world_model.h"
+
+namespace field = active_jammer_localization::field;
+namespace world = active_jammer_localization::world;
+
+namespace
+{
+const char* const kBundled[] = {"tiny_canyon", "munich_core", "etoile_square"};
+
+std::string mapDir(const std::string& name)
+{
+  return std::string(AJL_SOURCE_DIR) + "/maps/" + name;
+}
+
+world::WorldModel loadWorld(const std::string& name, bool octree)
+{
+  world::WorldParams p;
+  p.build_octree = octree;
+  return world::WorldModel::load(mapDir(name), p);
+}
+}  // namespace
+
+TEST(BundledScenarios, FieldMaximumOverFIsWithin10mOfTheJammer)
+{
+  for (const char* name : kBundled)
+  {
+    SCOPED_TRACE(name);
+    const world::WorldModel w = loadWorld(name, false);
+    const field::FieldMap f = field::FieldMap::fromWorld(w);
+    ASSERT_TRUE(w.scenario().jammer.has_value());
+    const auto& jp = w.scenario().jammer->position;
+    const world::Cell c = f.argmax(w.feasibleSet());
+    const double d = std::hypot(w.geometry().centerX(c.i) - jp[0], w.geometry().centerY(c.j) - jp[1]);
+    EXPECT_LE(d, 10.0);
+  }
+}
+
+TEST(BundledScenarios, FieldsRespectTheFormat)
+{
+  for (const char* name : kBundled)
+  {
+    SCOPED_TRACE(name);
+    const world::WorldModel w = loadWorld(name, false);
+    const field::FieldMap f = field::FieldMap::fromWorld(w);
+    ASSERT_TRUE(w.scenario().measurement.floor_dbm.has_value());
+    const double floor = *w.scenario().measurement.floor_dbm;
+    const double tx = w.scenario().jammer->tx_power_dbm;
+    std::size_t at_floor = 0, above = 0;
+    for (std::size_t k = 0; k < f.values().size(); ++k)
+    {
+      if (w.obstacleMask()[k])
+        continue;
+      const double v = f.values()[k];
+      EXPECT_GE(v, floor);
+      EXPECT_LT(v, tx - 36.0);  // nothing beats free space at 1 m (36.4 dB at L1)
+      (v <= floor ? at_floor : above)++;
+    }
+    // A ray-traced field has both lit cells and shadow at the floor.
+    EXPECT_GT(above, 0u);
+    EXPECT_GT(at_floor, 0u);
+  }
+}
+
+TEST(BundledScenarios, BuiltInModelPeaksAtTheJammer)
+{
+  // The built-in model through the world's OctoMap: on the small scenario its maximum is at the jammer too.
+  const world::WorldModel w = loadWorld("tiny_canyon", true);
+  ASSERT_TRUE(w.octree() != nullptr);
+  const field::FieldMap f = field::PropagationModel::makeField(w, field::PropagationParams::fromScenario(w.scenario()));
+  const world::Cell c = f.argmax(w.feasibleSet());
+  const auto& jp = w.scenario().jammer->position;
+  EXPECT_LE(std::hypot(w.geometry().centerX(c.i) - jp[0], w.geometry().centerY(c.j) - jp[1]), 10.0);
+  // Behind a building block (seen from the jammer in the canyon) the model is below line of sight at that range.
+  const field::PropagationParams p = field::PropagationParams::fromScenario(w.scenario());
+  const field::PropagationModel open(p, nullptr);
+  const world::Cell shadow = w.geometry().cellAt(-45.0, -39.0);  // south edge, behind the block at y -36..-8
+  ASSERT_TRUE(f.isFree(shadow));
+  const double z = w.groundZ() + p.receiver_height_m;
+  EXPECT_LT(f.rss(shadow), open.rss({w.geometry().centerX(shadow.i), w.geometry().centerY(shadow.j), z}) - 10.0);
+}
