@@ -1,0 +1,198 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef ACTIVE_JAMMER_LOCALIZATION_LOCALIZATION_JAMMER_LOCALIZER_H
+#define ACTIVE_JAMMER_LOCALIZATION_LOCALIZATION_JAMMER_LOCALIZER_H
+
+#include <deque>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "active_jammer_localization/acquisition/acquisition_function.h"
+#include "active_jammer_localization/gp/gp_regressor.h"
+#include "active_jammer_localization/gp/hyperparameter_fitter.h"
+#include "active_jammer_localization/localization/localizer_params.h"
+#include "active_jammer_localization/localization/posterior_cache.h"
+#include "active_jammer_localization/planning/sampling_strategy.h"
+#include "active_jammer_localization/world/world_model.h"
+
+namespace active_jammer_localization
+{
+namespace localization
+{
+/** @brief One RSS reading. */
+struct Reading
+{
+  double x = 0.0;        //!< map frame [m]
+  double y = 0.0;        //!< map frame [m]
+  double rss_dbm = 0.0;  //!< [dBm]
+  /** @brief Reported noise variance [dB^2]; NaN = nominal. A larger value than the nominal scales this reading's
+   *         GP noise (variance / nominal); smaller values are treated as nominal. */
+  double variance = std::numeric_limits<double>::quiet_NaN();
+  double time = 0.0;     //!< [s], kept for bookkeeping
+};
+
+/** @brief What addReading() did with a reading. */
+enum class ReadingStatus
+{
+  kAccepted,
+  kRejectedNonFinite,  //!< NaN/inf position, value or variance
+  kRejectedOffMap      //!< position outside the grid
+};
+
+/** @brief Counters of addReading() outcomes. Readings inside the grid but outside F are accepted and counted. */
+struct ReadingCounters
+{
+  long accepted = 0;
+  long rejected_nonfinite = 0;
+  long rejected_off_map = 0;
+  long outside_feasible = 0;  //!< accepted readings whose cell is not in F (obstacle/courtyard)
+};
+
+/** @brief A position estimate. */
+struct Estimate
+{
+  bool valid = false;
+  world::Cell cell;   //!< grid cell of the estimate
+  double x = 0.0;     //!< map frame [m] (cell centre, or the continuous theta)
+  double y = 0.0;
+};
+
+/** @brief The loop's estimates and credible region after the last update(). */
+struct Estimates
+{
+  Estimate boe;       //!< best observed: the cell of the highest reading so far (D0 included)
+  Estimate sme;       //!< surrogate: argmax of the GP mean over F
+  Estimate theta;     //!< physics mean's source position (LogDistance mean only)
+  /** @brief F indices of the credible region {mu + beta sigma >= max(mu - beta sigma)}; empty without variance. */
+  std::vector<int> region;
+  double region_radius_m = std::numeric_limits<double>::quiet_NaN();  //!< max distance SME -> region cell [m]
+  double max_sigma_region_db = std::numeric_limits<double>::quiet_NaN();  //!< largest sigma in the region [dB]
+  bool stop = false;  //!< the stop rule holds (LocalizerParams::stop_*)
+};
+
+/** @brief Wall time of the stages of the last update() and plan() [ms]. */
+struct StageTimes
+{
+  double refit_ms = 0.0;      //!< hyperparameter optimisation (incl. the regressor's conditioning)
+  double posterior_ms = 0.0;  //!< posterior over F (rebuild or rank-b update) + estimates
+  double acquisition_ms = 0.0;
+  double plan_ms = 0.0;
+};
+
+/** @brief Outcome of one plan() (or step()). */
+struct StepResult
+{
+  planning::PlanStatus status = planning::PlanStatus::kOk;
+  std::string message;
+  world::Cell target;                       //!< planned-to cell (aucb), or the agent cell (rm/ris)
+  std::vector<world::Cell> path;            //!< cells walked, old agent cell first
+  std::vector<world::Cell> waypoints;       //!< b_n measurement cells, in order
+  double length_m = 0.0;                    //!< walked this step [m]
+  bool exploit = false;                     //!< the exploitation step chose the target
+};
+
+/**
+ * @brief The BO loop of DESIGN.md over one world: readings D, agent cell, GP surrogate, acquisition over F, and a
+ *        sampling strategy (A-UCB*, A-UCB* delta = inf, RM, RIS).
+ *
+ * Use: addReading() for D0 and for every new reading, update() to ingest them (cold fit the first time, then a
+ * refit every refit_every-th update and rank-b posterior updates in between), estimates(), then plan() for the next
+ * path and waypoints (the agent moves to the path's end). step() = update() + plan(). Not thread-safe; one instance
+ * per trial. The world must outlive the localizer.
+ */
+class JammerLocalizer
+{
+public:
+  /**
+   * @param[in] world the scenario's world (F, features, geometry; the floor from its measurement spec)
+   * @param[in] params settings (validated)
+   * @param[in] start agent start cell; snapped to the nearest F cell when not in F
+   * @throw std::invalid_argument on invalid params
+   */
+  JammerLocalizer(const world::WorldModel& world, const LocalizerParams& params, const world::Cell& start);
+
+  /** @brief Queue a reading for the next update(); rejected readings are counted, never silently dropped. */
+  ReadingStatus addReading(const Reading& reading);
+  const ReadingCounters& readingCounters() const { return counters_; }
+
+  /** @brief Ingest the queued readings into the surrogate and recompute the estimates. @return false when nothing
+   *         was queued (no change). Fit failures keep the previous hyperparameters (counted in fitFailures()). */
+  bool update();
+  /** @brief Acquisition over F and the strategy's path and waypoints; moves the agent to the path end. */
+  StepResult plan();
+  /** @brief update() then plan(). */
+  StepResult step();
+
+  const Estimates& estimates() const { return estimates_; }
+  const StageTimes& stageTimes() const { return times_; }
+  world::Cell agentCell() const;
+  int agentIndex() const { return agent_; }
+  /** @brief Posterior mean over F [dBm] and variance [dB^2] (variance empty for rm/ris, which do not need it). */
+  Eigen::VectorXd posteriorMean() const { return mean_; }
+  Eigen::VectorXd posteriorVariance() const { return variance_; }
+  /** @brief Last acquisition map over F (empty before the first plan() or for rm/ris). */
+  const Eigen::VectorXd& acquisitionMap() const { return acquisition_map_; }
+  const gp::GpRegressor& model() const { return gp_; }
+  const LocalizerParams& params() const { return params_; }
+  int updates() const { return updates_; }
+  int refits() const { return refits_; }
+  int fitFailures() const { return fit_failures_; }
+  /** @brief Readings in the model. */
+  long readings() const { return static_cast<long>(y_all_.size()); }
+
+private:
+  struct Pending
+  {
+    Eigen::RowVector3d features;
+    double y;
+    double scale;
+    world::Cell cell;
+  };
+
+  gp::GpRegressor makeRegressor() const;
+  void fitAll(bool cold);
+  void computeEstimates();
+  Estimate cellEstimate(const world::Cell& c) const;
+
+  const world::WorldModel& world_;
+  LocalizerParams params_;
+  Eigen::MatrixXd features_;  // |F| x 3
+  std::optional<double> floor_;
+  double nominal_noise_ = 2.5;
+
+  gp::GpRegressor gp_;
+  Eigen::VectorXd initial_hyperparameters_;
+  gp::HyperparameterFitter fitter_;
+  std::mt19937 fit_rng_;
+  std::mt19937 strategy_rng_;
+  acquisition::AcquisitionFunctionPtr acquisition_;
+  planning::SamplingStrategyPtr strategy_;
+  std::unique_ptr<PosteriorCache> cache_;
+
+  std::vector<Pending> pending_;
+  std::vector<double> y_all_, scale_all_;
+  std::vector<Eigen::RowVector3d> x_all_;
+  std::vector<world::Cell> cell_all_;
+  std::vector<int> visits_;  // readings per F cell
+  int best_reading_ = -1;
+
+  int agent_ = 0;
+  Eigen::VectorXd mean_, variance_, acquisition_map_;
+  Estimates estimates_;
+  std::deque<world::Cell> sme_history_;
+  StageTimes times_;
+  ReadingCounters counters_;
+  int updates_ = 0;
+  int refits_ = 0;
+  int fit_failures_ = 0;
+};
+
+}  // namespace localization
+}  // namespace active_jammer_localization
+
+#endif  // ACTIVE_JAMMER_LOCALIZATION_LOCALIZATION_JAMMER_LOCALIZER_H

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef ACTIVE_JAMMER_LOCALIZATION_LOCALIZATION_LOCALIZER_PARAMS_H
+#define ACTIVE_JAMMER_LOCALIZATION_LOCALIZATION_LOCALIZER_PARAMS_H
+
+#include <string>
+
+namespace active_jammer_localization
+{
+namespace localization
+{
+/** @brief GP prior mean of the surrogate. */
+enum class MeanKind
+{
+  Zero,        //!< the paper: zero mean on standardised targets
+  Constant,    //!< a fitted constant
+  LogDistance  //!< physics mean P0 - 10 gamma log10(d(x, theta)) with a learned source theta (a third estimate)
+};
+
+/** @brief "zero", "constant", "log_distance". @throw std::invalid_argument naming the value */
+MeanKind meanKindFromString(const std::string& name);
+const char* meanKindName(MeanKind kind);
+
+/**
+ * @brief Every setting of the BO loop (JammerLocalizer) and of one evaluation trial.
+ *
+ * The values written here are the paper's (Sec. 4): b0 = 35, b_n = 2, kappa = 2, delta = 50, noise 2.5 dB^2,
+ * 80 iterations, 3 restarts, zero mean, full refit every iteration. paperProfile() returns exactly these,
+ * bestProfile() our default (see docs/LOCALIZATION.md for each change and its ablation).
+ */
+struct LocalizerParams
+{
+  // --- Data (paper Sec. 4) ---
+  int initial_readings = 35;      //!< b0: crowdsourced readings in D0, cells uniform from F (distinct) [35]
+  int readings_per_iteration = 2; //!< b_n: readings per BO iteration [2]
+  int iterations = 80;            //!< N: BO iterations of an evaluation trial [80]
+  /** @brief Measurement noise variance sigma^2 [dB^2]; <= 0 = take the scenario's measurement.noise_variance
+   *         (whose default is the paper's 2.5). */
+  double noise_variance_db2 = 0.0;
+
+  // --- Acquisition ---
+  std::string acquisition = "ucb";  //!< "ucb" | "ei" | "pi" | "thompson" [ucb]
+  double kappa = 2.0;               //!< UCB exploration weight [2]
+
+  // --- Planning (A-UCB*, paper Sec. 3.3) ---
+  std::string strategy = "aucb";    //!< "aucb" | "aucb_inf" | "rm" | "ris" [aucb]
+  double budget_steps = 50.0;       //!< delta: grid steps per iteration [50]
+  /** @brief lambda_len, lambda_info: edge cost (lambda_len - lambda_info a~) |x - x'| [1/m]. The paper gives no
+   *         values; ours keep every cost positive (lambda_len > lambda_info) with a 2:1 ratio [1.0, 0.5]. */
+  double lambda_len = 1.0;
+  double lambda_info = 0.5;
+  int connectivity = 8;             //!< 8 (no corner cutting) or 4 [8]
+
+  // --- Surrogate ---
+  MeanKind mean = MeanKind::Zero;   //!< prior mean [Zero = paper]
+  /** @brief Readings within floor_band_db of measurement.floor_dbm get floor_noise_factor x noise (censored
+   *         information). No effect on scenarios without a floor. [false = paper] */
+  bool floor_noise = false;
+  double floor_band_db = 3.2;       //!< [dB]
+  double floor_noise_factor = 10.0; //!< [-]
+  int restarts = 3;                 //!< random restarts of a cold fit (D0, and every refit when refit_cold) [3]
+  int warm_restarts = 1;            //!< random restarts of a warm refit (refit_cold = false) [1]
+  int refit_every = 1;              //!< re-optimise hyperparameters every k-th update, incremental between [1 = paper]
+  /** @brief true: every refit starts from the initial hyperparameters with `restarts` restarts (scikit-learn
+   *         refitting a fresh GaussianProcessRegressor, the paper); false: warm start from the last optimum. */
+  bool refit_cold = true;
+  int max_fit_iterations = 100;     //!< L-BFGS-B iterations per start [100]
+
+  // --- Exploitation (ours) ---
+  /** @brief When the credible region (cells whose UCB reaches the best LCB, beta = region_beta) fits in a disc of
+   *         exploit_radius_m around the SME estimate, target the highest-mean unmeasured cell of the region instead
+   *         of the UCB argmax, so that readings land on the peak. Only for acquisition-driven strategies. [false] */
+  bool exploit = false;
+  double exploit_radius_m = 12.0;   //!< [m]
+  double region_beta = 2.0;         //!< credible region: mu + beta sigma >= max(mu - beta sigma) [-]
+
+  // --- Stop rule (reported, the evaluation always runs `iterations`) ---
+  int stop_window = 10;             //!< SME estimate within stop_radius_m for this many updates [10]
+  double stop_radius_m = 4.0;       //!< [m]
+  double stop_region_m = 6.0;       //!< and the credible region radius at most this [m]
+
+  unsigned int seed = 1;            //!< seed of the GP restarts, the strategy and Thompson sampling [1]
+};
+
+/** @brief The paper's exact configuration (zero mean, two-scale kernel, full cold refit with 3 restarts each
+ *         iteration, UCB kappa = 2, A-UCB* delta = 50, b0 = 35, b_n = 2). */
+LocalizerParams paperProfile();
+
+/** @brief Our default: physics mean, floor noise, warm refits every 5 updates with incremental updates between,
+ *         and the exploitation step. */
+LocalizerParams bestProfile();
+
+/** @brief "paper" or "best". @throw std::invalid_argument naming the value */
+LocalizerParams profileByName(const std::string& name);
+
+/** @brief Check ranges. @throw std::invalid_argument naming the offending field */
+void validate(const LocalizerParams& params);
+
+}  // namespace localization
+}  // namespace active_jammer_localization
+
+#endif  // ACTIVE_JAMMER_LOCALIZATION_LOCALIZATION_LOCALIZER_PARAMS_H

@@ -1,0 +1,347 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "active_jammer_localization/localization/jammer_localizer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "active_jammer_localization/gp/floor_readings.h"
+#include "active_jammer_localization/gp/log_distance_mean.h"
+#include "active_jammer_localization/gp/mean_function.h"
+#include "active_jammer_localization/gp/two_scale_se_kernel.h"
+#include "active_jammer_localization/localization/metrics.h"
+
+namespace active_jammer_localization
+{
+namespace localization
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0)
+{
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+gp::FitParams fitParamsOf(const LocalizerParams& p)
+{
+  gp::FitParams f;
+  f.restarts = p.restarts;
+  f.warm_restarts = p.warm_restarts;
+  f.seed = p.seed;
+  f.max_iterations = p.max_fit_iterations;
+  return f;
+}
+
+planning::StrategyParams strategyParamsOf(const LocalizerParams& p)
+{
+  planning::StrategyParams s;
+  s.measurements = p.readings_per_iteration;
+  s.budget_steps = p.budget_steps;
+  s.lambda_len = p.lambda_len;
+  s.lambda_info = p.lambda_info;
+  s.connectivity = p.connectivity;
+  return s;
+}
+
+const LocalizerParams& validated(const LocalizerParams& p)
+{
+  validate(p);
+  return p;
+}
+}  // namespace
+
+JammerLocalizer::JammerLocalizer(const world::WorldModel& world, const LocalizerParams& params,
+                                 const world::Cell& start)
+  : world_(world)
+  , params_(validated(params))
+  , features_(world.gpFeatures())
+  , floor_(world.scenario().measurement.floor_dbm)
+  , fitter_(fitParamsOf(params))
+  , fit_rng_(params.seed * 2654435761u + 17u)
+  , strategy_rng_(params.seed * 2246822519u + 3u)
+{
+  const world::FeasibleSet& F = world_.feasibleSet();
+  if (F.empty())
+    throw std::invalid_argument("JammerLocalizer: the feasible set is empty");
+  nominal_noise_ =
+      params_.noise_variance_db2 > 0.0 ? params_.noise_variance_db2 : world.scenario().measurement.noise_variance;
+  gp_ = makeRegressor();
+  initial_hyperparameters_ = gp_.hyperparameters();
+  strategy_ = planning::makeSamplingStrategy(params_.strategy, strategyParamsOf(params_));
+  if (strategy_->needsAcquisition())
+    acquisition_ = acquisition::makeAcquisition(params_.acquisition, params_.kappa, params_.seed);
+  const int capacity = params_.initial_readings + params_.readings_per_iteration * params_.iterations + 8;
+  cache_ = std::make_unique<PosteriorCache>(features_, strategy_->needsAcquisition(), capacity);
+  agent_ = F.indexOf(start);
+  if (agent_ < 0)
+    agent_ = F.nearestIndex(start);
+  visits_.assign(F.size(), 0);
+}
+
+gp::GpRegressor JammerLocalizer::makeRegressor() const
+{
+  gp::KernelPtr kernel = std::make_unique<gp::TwoScaleSeKernel>();
+  gp::MeanFunctionPtr mean;
+  switch (params_.mean)
+  {
+    case MeanKind::Zero:
+      mean = std::make_unique<gp::ZeroMean>();
+      break;
+    case MeanKind::Constant:
+      mean = std::make_unique<gp::ConstantMean>();
+      break;
+    case MeanKind::LogDistance:
+    {
+      gp::LogDistanceMeanParams lp;
+      lp.length_scale_m = world_.featureLengthScale();
+      auto ld = std::make_unique<gp::LogDistanceMean>(lp);
+      ld->setCandidatePoints(features_);
+      mean = std::move(ld);
+      break;
+    }
+  }
+  return gp::GpRegressor(std::move(kernel), std::move(mean));
+}
+
+world::Cell JammerLocalizer::agentCell() const
+{
+  return world_.feasibleSet().cell(static_cast<std::size_t>(agent_));
+}
+
+ReadingStatus JammerLocalizer::addReading(const Reading& r)
+{
+  const bool variance_ok = std::isnan(r.variance) || (std::isfinite(r.variance) && r.variance > 0.0);
+  if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.rss_dbm) || !variance_ok)
+  {
+    ++counters_.rejected_nonfinite;
+    return ReadingStatus::kRejectedNonFinite;
+  }
+  const world::Cell c = world_.geometry().cellAt(r.x, r.y);
+  if (!world_.geometry().contains(c))
+  {
+    ++counters_.rejected_off_map;
+    return ReadingStatus::kRejectedOffMap;
+  }
+  if (!world_.feasibleSet().contains(c))
+    ++counters_.outside_feasible;
+  double scale = std::isnan(r.variance) ? 1.0 : std::max(1.0, r.variance / nominal_noise_);
+  if (params_.floor_noise && floor_ && r.rss_dbm <= *floor_ + params_.floor_band_db)
+    scale *= params_.floor_noise_factor;
+  pending_.push_back(Pending{world_.featuresOf(c), r.rss_dbm, scale, c});
+  ++counters_.accepted;
+  return ReadingStatus::kAccepted;
+}
+
+void JammerLocalizer::fitAll(bool cold)
+{
+  const Eigen::Index n = static_cast<Eigen::Index>(y_all_.size());
+  Eigen::MatrixXd X(n, 3);
+  Eigen::VectorXd y(n), w(n);
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    X.row(i) = x_all_[i];
+    y[i] = y_all_[i];
+    w[i] = scale_all_[i];
+  }
+  const Eigen::VectorXd previous = gp_.hyperparameters();
+  try
+  {
+    if (cold)
+      gp_ = makeRegressor();
+    gp_.fit(X, y, w);
+    const gp::FitResult res = fitter_.fit(gp_, cold ? params_.restarts : params_.warm_restarts, fit_rng_);
+    if (!res.optimized && n >= 2)
+      ++fit_failures_;
+  }
+  catch (const std::exception&)
+  {
+    // Logged through the counter; fall back to the last hyperparameters on the new data.
+    ++fit_failures_;
+    gp_ = makeRegressor();
+    if (previous.size() == gp_.numHyperparameters())
+      gp_.setHyperparameters(previous);
+    gp_.fit(X, y, w);
+  }
+  ++refits_;
+}
+
+bool JammerLocalizer::update()
+{
+  if (pending_.empty())
+    return false;
+  const Eigen::Index b = static_cast<Eigen::Index>(pending_.size());
+  Eigen::MatrixXd Xb(b, 3);
+  Eigen::VectorXd yb(b), wb(b);
+  const world::FeasibleSet& F = world_.feasibleSet();
+  for (Eigen::Index i = 0; i < b; ++i)
+  {
+    const Pending& p = pending_[i];
+    Xb.row(i) = p.features;
+    yb[i] = p.y;
+    wb[i] = p.scale;
+    x_all_.push_back(p.features);
+    y_all_.push_back(p.y);
+    scale_all_.push_back(p.scale);
+    cell_all_.push_back(p.cell);
+    const int k = F.indexOf(p.cell);
+    if (k >= 0)
+      ++visits_[k];
+    if (best_reading_ < 0 || p.y > y_all_[best_reading_])
+      best_reading_ = static_cast<int>(y_all_.size()) - 1;
+  }
+  pending_.clear();
+
+  const bool first = updates_ == 0;
+  const bool refit = first || (updates_ % params_.refit_every == 0);
+  auto t0 = Clock::now();
+  if (refit)
+  {
+    fitAll(first || params_.refit_cold);
+    times_.refit_ms = msSince(t0);
+    t0 = Clock::now();
+    cache_->rebuild(gp_);
+  }
+  else
+  {
+    gp_.addPoints(Xb, yb, wb);
+    times_.refit_ms = msSince(t0);
+    t0 = Clock::now();
+    cache_->append(gp_, Xb, yb, wb);
+  }
+  mean_ = cache_->mean();
+  variance_ = cache_->variance();
+  computeEstimates();
+  times_.posterior_ms = msSince(t0);
+  ++updates_;
+  return true;
+}
+
+Estimate JammerLocalizer::cellEstimate(const world::Cell& c) const
+{
+  Estimate e;
+  e.valid = true;
+  e.cell = c;
+  e.x = world_.geometry().centerX(c.i);
+  e.y = world_.geometry().centerY(c.j);
+  return e;
+}
+
+void JammerLocalizer::computeEstimates()
+{
+  const world::FeasibleSet& F = world_.feasibleSet();
+  const world::GridGeometry& g = world_.geometry();
+  Estimates e;
+  if (best_reading_ >= 0)
+    e.boe = cellEstimate(cell_all_[best_reading_]);
+  const int sme = meanArgmax(mean_);
+  if (sme >= 0)
+    e.sme = cellEstimate(F.cell(sme));
+  if (const auto th = gp_.theta())
+  {
+    const double L = world_.featureLengthScale();
+    e.theta.valid = true;
+    e.theta.x = g.origin_x + L * (*th)[0];
+    e.theta.y = g.origin_y + L * (*th)[1];
+    e.theta.cell = g.cellAt(e.theta.x, e.theta.y);
+  }
+  if (variance_.size() == mean_.size() && sme >= 0)
+  {
+    const Eigen::ArrayXd sigma = variance_.array().sqrt();
+    const double beta = params_.region_beta;
+    const double lcb_max = (mean_.array() - beta * sigma).maxCoeff();
+    double radius = 0.0, max_sigma = 0.0;
+    for (Eigen::Index k = 0; k < mean_.size(); ++k)
+    {
+      if (mean_[k] + beta * sigma[k] < lcb_max)
+        continue;
+      e.region.push_back(static_cast<int>(k));
+      const world::Cell& c = F.cell(static_cast<std::size_t>(k));
+      radius = std::max(radius, std::hypot(g.centerX(c.i) - e.sme.x, g.centerY(c.j) - e.sme.y));
+      max_sigma = std::max(max_sigma, sigma[k]);
+    }
+    e.region_radius_m = radius;
+    e.max_sigma_region_db = max_sigma;
+  }
+  if (e.sme.valid)
+  {
+    sme_history_.push_back(e.sme.cell);
+    while (static_cast<int>(sme_history_.size()) > params_.stop_window)
+      sme_history_.pop_front();
+    bool stable = static_cast<int>(sme_history_.size()) == params_.stop_window;
+    for (const world::Cell& c : sme_history_)
+      stable = stable && std::hypot((c.i - e.sme.cell.i) * g.resolution, (c.j - e.sme.cell.j) * g.resolution) <=
+                             params_.stop_radius_m;
+    e.stop = stable && std::isfinite(e.region_radius_m) && e.region_radius_m <= params_.stop_region_m;
+  }
+  estimates_ = std::move(e);
+}
+
+StepResult JammerLocalizer::plan()
+{
+  const world::FeasibleSet& F = world_.feasibleSet();
+  StepResult out;
+  planning::StrategyRequest request;
+  auto t0 = Clock::now();
+  if (strategy_->needsAcquisition())
+  {
+    acquisition_map_ = acquisition_->evaluate(gp_, features_, mean_, variance_);
+    // Keep the planner's input finite: a non-finite value becomes the least attractive one.
+    double lowest = 0.0;
+    bool any = false;
+    for (Eigen::Index k = 0; k < acquisition_map_.size(); ++k)
+      if (std::isfinite(acquisition_map_[k]))
+      {
+        lowest = any ? std::min(lowest, acquisition_map_[k]) : acquisition_map_[k];
+        any = true;
+      }
+    for (Eigen::Index k = 0; k < acquisition_map_.size(); ++k)
+      if (!std::isfinite(acquisition_map_[k]))
+        acquisition_map_[k] = lowest;
+
+    const Estimates& e = estimates_;
+    if (params_.exploit && !e.region.empty() && std::isfinite(e.region_radius_m) &&
+        e.region_radius_m <= params_.exploit_radius_m)
+    {
+      // Exploitation: the highest-mean unmeasured cell of the small credible region (else its best acquisition).
+      int best = -1;
+      for (int k : e.region)
+        if (k != agent_ && visits_[k] == 0 && (best < 0 || mean_[k] > mean_[best]))
+          best = k;
+      if (best < 0)
+        for (int k : e.region)
+          if (k != agent_ && (best < 0 || acquisition_map_[k] > acquisition_map_[best]))
+            best = k;
+      if (best >= 0)
+      {
+        request.target = F.cell(static_cast<std::size_t>(best));
+        out.exploit = true;
+      }
+    }
+  }
+  times_.acquisition_ms = msSince(t0);
+  t0 = Clock::now();
+  static const Eigen::VectorXd kEmpty;
+  const planning::StrategyResult r =
+      strategy_->next(F, agent_, strategy_->needsAcquisition() ? acquisition_map_ : kEmpty, strategy_rng_, request);
+  times_.plan_ms = msSince(t0);
+  agent_ = r.agent;
+  out.status = r.status;
+  out.message = r.message;
+  out.target = r.target >= 0 ? F.cell(static_cast<std::size_t>(r.target)) : r.agent_cell;
+  out.path = r.path_cells;
+  out.waypoints = r.waypoint_cells;
+  out.length_m = r.length_m;
+  return out;
+}
+
+StepResult JammerLocalizer::step()
+{
+  update();
+  return plan();
+}
+
+}  // namespace localization
+}  // namespace active_jammer_localization

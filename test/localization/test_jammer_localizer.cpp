@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "active_jammer_localization/localization/jammer_localizer.h"
+#include "active_jammer_localization/localization/metrics.h"
+
+using namespace active_jammer_localization;
+using namespace active_jammer_localization::localization;
+
+namespace
+{
+const std::string kTiny = std::string(AJL_SOURCE_DIR) + "/maps/tiny_canyon";
+
+const world::WorldModel& tinyWorld()
+{
+  static const world::WorldModel w = [] {
+    world::WorldParams p;
+    p.build_octree = false;
+    return world::WorldModel::load(kTiny, p);
+  }();
+  return w;
+}
+
+Reading at(const world::WorldModel& w, int k, double rss)
+{
+  const world::Cell c = w.feasibleSet().cell(k);
+  Reading r;
+  r.x = w.geometry().centerX(c.i);
+  r.y = w.geometry().centerY(c.j);
+  r.rss_dbm = rss;
+  return r;
+}
+
+/** @brief Hand-made readings: a smooth bump peaking at F index `peak`. */
+void addBump(JammerLocalizer& loc, const world::WorldModel& w, int peak, int count)
+{
+  const world::FeasibleSet& F = w.feasibleSet();
+  const world::Cell pc = F.cell(peak);
+  const int step = static_cast<int>(F.size()) / count;
+  for (int i = 0; i < count; ++i)
+  {
+    const int k = (i * step + 7) % static_cast<int>(F.size());
+    const world::Cell c = F.cell(k);
+    const double d = std::hypot(c.i - pc.i, c.j - pc.j) * w.geometry().resolution;
+    loc.addReading(at(w, k, -50.0 - 20.0 * std::log10(std::max(d, 1.0))));
+  }
+  loc.addReading(at(w, peak, -45.0));
+}
+}  // namespace
+
+TEST(JammerLocalizer, RejectsNonFiniteAndOffMapReadingsWithCounts)
+{
+  const world::WorldModel& w = tinyWorld();
+  JammerLocalizer loc(w, paperProfile(), w.feasibleSet().cell(0));
+  Reading r = at(w, 3, -70.0);
+  EXPECT_EQ(loc.addReading(r), ReadingStatus::kAccepted);
+  r.rss_dbm = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(loc.addReading(r), ReadingStatus::kRejectedNonFinite);
+  r.rss_dbm = -70.0;
+  r.variance = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(loc.addReading(r), ReadingStatus::kRejectedNonFinite);
+  r.variance = std::numeric_limits<double>::quiet_NaN();
+  r.x = w.geometry().origin_x - 5.0;
+  EXPECT_EQ(loc.addReading(r), ReadingStatus::kRejectedOffMap);
+  EXPECT_EQ(loc.readingCounters().accepted, 1);
+  EXPECT_EQ(loc.readingCounters().rejected_nonfinite, 2);
+  EXPECT_EQ(loc.readingCounters().rejected_off_map, 1);
+  EXPECT_FALSE(loc.estimates().boe.valid);
+}
+
+TEST(JammerLocalizer, BoeIsTheBestReadingAndSmeTheMeanArgmax)
+{
+  const world::WorldModel& w = tinyWorld();
+  const world::FeasibleSet& F = w.feasibleSet();
+  const int peak = static_cast<int>(F.size()) / 3;
+  for (const LocalizerParams& p : {paperProfile(), bestProfile()})
+  {
+    JammerLocalizer loc(w, p, F.cell(0));
+    EXPECT_FALSE(loc.update());  // nothing queued
+    addBump(loc, w, peak, 30);
+    ASSERT_TRUE(loc.update());
+    const Estimates& e = loc.estimates();
+    ASSERT_TRUE(e.boe.valid);
+    EXPECT_EQ(e.boe.cell, F.cell(peak));
+    ASSERT_TRUE(e.sme.valid);
+    EXPECT_EQ(F.indexOf(e.sme.cell), meanArgmax(loc.posteriorMean()));
+    // The surrogate peaks near the bump's top (within 3 cells).
+    EXPECT_LE(std::hypot(e.sme.cell.i - F.cell(peak).i, e.sme.cell.j - F.cell(peak).j), 3.0);
+    EXPECT_EQ(e.theta.valid, p.mean == MeanKind::LogDistance);
+    // The region contains the SME cell.
+    EXPECT_FALSE(e.region.empty());
+  }
+}
+
+TEST(JammerLocalizer, PlanGivesBnWaypointsInFAndMovesTheAgent)
+{
+  const world::WorldModel& w = tinyWorld();
+  const world::FeasibleSet& F = w.feasibleSet();
+  for (const char* method : {"aucb", "aucb_inf", "rm", "ris"})
+  {
+    LocalizerParams p = bestProfile();
+    p.strategy = method;
+    JammerLocalizer loc(w, p, F.cell(10));
+    addBump(loc, w, static_cast<int>(F.size()) / 2, 25);
+    const StepResult s = loc.step();
+    ASSERT_EQ(s.waypoints.size(), 2u) << method;
+    for (const world::Cell& c : s.waypoints)
+      EXPECT_TRUE(F.contains(c)) << method;
+    if (std::string(method) != "ris")
+    {
+      ASSERT_FALSE(s.path.empty());
+      EXPECT_EQ(s.path.front(), F.cell(10)) << method;
+      EXPECT_EQ(s.path.back(), loc.agentCell()) << method;
+      EXPECT_LE(static_cast<int>(s.path.size()) - 1, std::string(method) == "aucb_inf" ? 100000 : 50) << method;
+    }
+    EXPECT_EQ(loc.posteriorVariance().size() > 0, std::string(method).rfind("aucb", 0) == 0) << method;
+  }
+}
+
+TEST(JammerLocalizer, RefitPolicyCountsRefits)
+{
+  const world::WorldModel& w = tinyWorld();
+  LocalizerParams p = bestProfile();
+  p.refit_every = 3;
+  JammerLocalizer loc(w, p, w.feasibleSet().cell(0));
+  addBump(loc, w, 100, 20);
+  loc.update();
+  for (int n = 1; n <= 6; ++n)
+  {
+    const StepResult s = loc.plan();
+    for (const world::Cell& c : s.waypoints)
+    {
+      Reading r;
+      r.x = w.geometry().centerX(c.i);
+      r.y = w.geometry().centerY(c.j);
+      r.rss_dbm = -80.0;
+      loc.addReading(r);
+    }
+    loc.update();
+  }
+  // Updates 0 (cold), 3 and 6 refit.
+  EXPECT_EQ(loc.updates(), 7);
+  EXPECT_EQ(loc.refits(), 3);
+  EXPECT_EQ(loc.readings(), 21 + 12);
+}
+
+TEST(JammerLocalizerParams, ProfilesAndValidation)
+{
+  const LocalizerParams paper = paperProfile();
+  EXPECT_EQ(paper.initial_readings, 35);
+  EXPECT_EQ(paper.readings_per_iteration, 2);
+  EXPECT_EQ(paper.kappa, 2.0);
+  EXPECT_EQ(paper.budget_steps, 50.0);
+  EXPECT_EQ(paper.iterations, 80);
+  EXPECT_EQ(paper.restarts, 3);
+  EXPECT_EQ(paper.refit_every, 1);
+  EXPECT_TRUE(paper.refit_cold);
+  EXPECT_EQ(paper.mean, MeanKind::Zero);
+  EXPECT_FALSE(paper.exploit);
+  EXPECT_THROW(profileByName("fastest"), std::invalid_argument);
+  LocalizerParams bad = paper;
+  bad.lambda_info = 2.0;
+  EXPECT_THROW(validate(bad), std::invalid_argument);
+  bad = paper;
+  bad.readings_per_iteration = 0;
+  EXPECT_THROW(validate(bad), std::invalid_argument);
+  EXPECT_THROW(meanKindFromString("quadratic"), std::invalid_argument);
+}

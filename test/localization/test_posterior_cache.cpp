@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "active_jammer_localization/gp/gp_regressor.h"
+#include "active_jammer_localization/gp/two_scale_se_kernel.h"
+#include "active_jammer_localization/localization/posterior_cache.h"
+
+using namespace active_jammer_localization;
+using namespace active_jammer_localization::localization;
+
+namespace
+{
+Eigen::MatrixXd randomRows(int n, std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Eigen::MatrixXd X(n, 3);
+  for (int i = 0; i < n; ++i)
+    X.row(i) << u(rng), u(rng), 0.2 * u(rng);
+  return X;
+}
+
+Eigen::VectorXd field(const Eigen::MatrixXd& X, std::mt19937& rng)
+{
+  std::normal_distribution<double> noise(0.0, 1.5);
+  Eigen::VectorXd y(X.rows());
+  for (int i = 0; i < X.rows(); ++i)
+  {
+    const double d = std::hypot(X(i, 0) - 0.3, X(i, 1) - 0.6) * 300.0;
+    y[i] = -40.0 - 25.0 * std::log10(std::max(d, 1.0)) + 5.0 * std::sin(9.0 * X(i, 0)) + noise(rng);
+  }
+  return y;
+}
+
+double relErr(const Eigen::VectorXd& a, const Eigen::VectorXd& b)
+{
+  return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
+}
+}  // namespace
+
+TEST(PosteriorCache, RebuildMatchesRegressorPredict)
+{
+  std::mt19937 rng(3);
+  const Eigen::MatrixXd X = randomRows(30, rng);
+  const Eigen::VectorXd y = field(X, rng);
+  const Eigen::MatrixXd Q = randomRows(400, rng);
+  gp::GpRegressor gp;
+  gp.fit(X, y);
+  Eigen::VectorXd mu, var;
+  gp.predict(Q, mu, var);
+
+  PosteriorCache cache(Q, true, 10);
+  cache.rebuild(gp);
+  EXPECT_LT(relErr(cache.mean(), mu), 1e-4);
+  EXPECT_LT((cache.variance() - var).cwiseAbs().maxCoeff(), 1e-3 * var.maxCoeff());
+  EXPECT_GE(cache.variance().minCoeff(), 0.0);
+
+  PosteriorCache mean_only(Q, false, 10);
+  mean_only.rebuild(gp);
+  EXPECT_LT(relErr(mean_only.mean(), mu), 1e-4);
+  EXPECT_EQ(mean_only.variance().size(), 0);
+}
+
+TEST(PosteriorCache, RankBUpdatesEqualAFullRebuild)
+{
+  std::mt19937 rng(5);
+  const Eigen::MatrixXd X = randomRows(40, rng);
+  const Eigen::VectorXd y = field(X, rng);
+  Eigen::VectorXd w = Eigen::VectorXd::Ones(40);
+  w.tail(5).setConstant(10.0);  // floor-like readings with more noise
+  const Eigen::MatrixXd Q = randomRows(300, rng);
+
+  gp::GpRegressor gp;
+  gp.fit(X.topRows(20), y.head(20), w.head(20));
+  PosteriorCache inc(Q, true, 8);  // small capacity: growth is exercised too
+  PosteriorCache inc_mean(Q, false, 8);
+  inc.rebuild(gp);
+  inc_mean.rebuild(gp);
+  for (int i = 20; i < 40; i += 2)
+  {
+    gp.addPoints(X.middleRows(i, 2), y.segment(i, 2), w.segment(i, 2));
+    inc.append(gp, X.middleRows(i, 2), y.segment(i, 2), w.segment(i, 2));
+    inc_mean.append(gp, X.middleRows(i, 2), y.segment(i, 2), w.segment(i, 2));
+  }
+  ASSERT_EQ(inc.size(), 40);
+  Eigen::VectorXd mu, var;
+  gp.predict(Q, mu, var);  // same hyperparameters and scaling as the incremental path
+  EXPECT_LT(relErr(inc.mean(), mu), 1e-4);
+  EXPECT_LT(relErr(inc_mean.mean(), mu), 1e-4);
+  EXPECT_LT((inc.variance() - var).cwiseAbs().maxCoeff(), 1e-3 * var.maxCoeff());
+}
+
+TEST(PosteriorCache, WithoutDataGivesThePrior)
+{
+  std::mt19937 rng(1);
+  const Eigen::MatrixXd Q = randomRows(50, rng);
+  gp::GpRegressor gp;
+  PosteriorCache cache(Q, true, 4);
+  cache.rebuild(gp);
+  EXPECT_EQ(cache.mean().size(), 50);
+  EXPECT_TRUE(cache.mean().allFinite());
+  EXPECT_GT(cache.variance().minCoeff(), 0.0);
+}
