@@ -85,8 +85,12 @@ double PropagationModel::rss(const std::array<double, 3>& p) const
   const auto& t = params_.tx_position;
   const double d = std::sqrt((p[0] - t[0]) * (p[0] - t[0]) + (p[1] - t[1]) * (p[1] - t[1]) +
                              (p[2] - t[2]) * (p[2] - t[2]));
-  const int walls = std::min(wallCount(t, p), params_.max_walls);
-  return params_.tx_power_dbm - pathLossDb(d) - walls * params_.wall_loss_db;
+  return rssFromGeometry(d, wallCount(t, p));
+}
+
+double PropagationModel::rssFromGeometry(double distance_m, int walls) const
+{
+  return params_.tx_power_dbm - pathLossDb(distance_m) - std::min(walls, params_.max_walls) * params_.wall_loss_db;
 }
 
 FieldMap PropagationModel::makeField(const world::GridGeometry& geometry, const std::vector<std::uint8_t>& obstacle,

@@ -72,6 +72,8 @@ public:
   double pathLossDb(double distance_m) const;
   /** @brief Number of obstacles (occupied voxel runs) on the straight segment from -> to (map frame, [m]). */
   int wallCount(const std::array<double, 3>& from, const std::array<double, 3>& to) const;
+  /** @brief Received power at tx distance distance_m [m] behind `walls` obstacles (capped at max_walls) [dBm]. */
+  double rssFromGeometry(double distance_m, int walls) const;
   /** @brief Received power at the map-frame point p [m] -> [dBm]. */
   double rss(const std::array<double, 3>& p) const;
 
