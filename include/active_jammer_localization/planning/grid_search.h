@@ -93,15 +93,15 @@ public:
     s.seen = generation_;
     s.g = policy.identity();
     s.parent = -1;
-    push(HeapItem{policy.combine(s.g, policy.heuristic(start)), s.g, start}, policy);
+    push(HeapItem{policy.combine(s.g, policy.heuristic(start)), static_cast<float>(s.g), start}, policy);
 
     while (!heap_.empty())
     {
       const HeapItem top = heap_.front();
       pop(policy);
       Node& nd = nodes_[top.k];
-      if (nd.closed == generation_ || top.g != nd.g)
-        continue;  // stale heap entry (lazy deletion)
+      if (nd.closed == generation_)
+        continue;  // stale heap entry (lazy deletion): the vertex was already expanded with a better key
       nd.closed = generation_;
       expanded_.push_back(top.k);
       ++out.expansions;
@@ -130,7 +130,7 @@ public:
           m.seen = generation_;
           m.g = cand;
           m.parent = top.k;
-          push(HeapItem{policy.combine(cand, policy.heuristic(nb)), cand, nb}, policy);
+          push(HeapItem{policy.combine(cand, policy.heuristic(nb)), static_cast<float>(cand), nb}, policy);
         }
       }
     }
@@ -167,10 +167,11 @@ private:
     std::uint32_t seen = 0;
     std::uint32_t closed = 0;
   };
+  // 16 bytes: g is kept in single precision for tie-breaking only (exact costs live in Node::g).
   struct HeapItem
   {
     double f;
-    double g;
+    float g;
     int k;
   };
 
@@ -191,7 +192,7 @@ private:
       return true;
     if (p.better(a.f, b.f))
       return false;
-    return p.better(a.g, b.g);
+    return a.g < b.g;
   }
   template <class Policy>
   void push(const HeapItem& item, const Policy& p)
