@@ -131,6 +131,9 @@ TEST(BuildingModel, ReadsBinaryOctomapAndRejectsGarbage)
   const auto back = world::readOctomapFile(d.file("b.bt"));
   EXPECT_DOUBLE_EQ(back->getResolution(), 0.5);
   EXPECT_EQ(world::projectOctomap(*back, ajl_test::grid(2, 2), 0.0)[0], 3.0f);
+  ASSERT_TRUE(tree.write(d.file("b.ot")));
+  const auto full = world::readOctomapFile(d.file("b.ot"));
+  EXPECT_EQ(full->getNumLeafNodes(), tree.getNumLeafNodes());
   ajl_test::writeText(d.file("bad.bt"), "not an octree");
   EXPECT_THROW(world::readOctomapFile(d.file("bad.bt")), world::ScenarioError);
   EXPECT_THROW(world::readOctomapFile(d.file("bad.ot")), world::ScenarioError);
