@@ -235,6 +235,8 @@ void AucbStarPlanner::allocateCellStates()
 ob::PlannerStatus AucbStarPlanner::solve(const ob::PlannerTerminationCondition& ptc)
 {
   checkValidity();
+  // A* keeps no tree between calls: every solve() starts from all the problem's start and goal states again.
+  pis_.restart();
 
   int start = -1;
   while (const ob::State* st = pis_.nextStart())

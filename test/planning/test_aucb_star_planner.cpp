@@ -333,6 +333,32 @@ TEST_F(AucbStarPlannerTest, DegenerateRequestsAreHandled)
   EXPECT_THROW(planner->planCells(start, far, g.acquisition), std::invalid_argument);
 }
 
+TEST_F(AucbStarPlannerTest, RespectsTheTerminationCondition)
+{
+  // A weak heuristic (lambda_info close to lambda_len) forces far more than 1024 expansions before the goal.
+  std::mt19937 rng(3);
+  RandomGrid g = ajl_test::makeOpenGrid(200, 200);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (Eigen::Index k = 0; k < g.acquisition.size(); ++k)
+    g.acquisition[k] = u(rng);
+  const ob::SpaceInformationPtr si = makeGridSpaceInformation(g.feasible);
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> start(si->getStateSpace()), goal(si->getStateSpace());
+  gridSpaceOf(si)->setIndex(start.get(), g.feasible.indexOf(world::Cell{0, 0}));
+  gridSpaceOf(si)->setIndex(goal.get(), g.feasible.indexOf(world::Cell{199, 199}));
+  pdef->setStartAndGoalStates(start, goal);
+  pdef->setOptimizationObjective(std::make_shared<AcquisitionCostObjective>(si, g.acquisition, 1.0, 0.95));
+  AucbStarPlanner planner(si);
+  planner.setProblemDefinition(pdef);
+  planner.setup();
+  const ob::PlannerStatus st = planner.solve(ob::plannerAlwaysTerminatingCondition());
+  EXPECT_NE(st, ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_LT(planner.search().expanded().size(), 2048u);
+  // Without the stop it finishes with the exact optimum.
+  pdef->clearSolutionPaths();
+  EXPECT_EQ(planner.solve(ob::plannerNonTerminatingCondition()), ob::PlannerStatus::EXACT_SOLUTION);
+}
+
 TEST_F(AucbStarPlannerTest, RejectsNonGridSpace)
 {
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
