@@ -167,6 +167,8 @@ Scenario loadScenario(const std::string& dir_or_yaml)
       ctx.fail(grid["size"], "grid.size", "expected two positive integers");
   s.grid.nx = static_cast<int>(size[0]);
   s.grid.ny = static_cast<int>(size[1]);
+  if (s.grid.cellCount() > 100000000u)  // 10^8 cells: several GB of rasters, surely a typo
+    ctx.fail(grid["size"], "grid.size", "grid of " + std::to_string(s.grid.cellCount()) + " cells is too large");
   warnUnknown(ctx, grid, "grid.", {"resolution", "origin", "size"}, s.warnings);
 
   if (root["buildings"])

@@ -113,6 +113,8 @@ TEST(Scenario, MalformedInputGivesErrorNamingFileAndKey)
        "grid.size"},
       {"format: ajl-scenario/1\ngrid:\n  resolution: two\n  origin: [0, 0]\n  size: [3, 2]\nheights: heights.csv\n",
        "grid.resolution"},
+      {"format: ajl-scenario/1\ngrid:\n  resolution: 2\n  origin: [0, 0]\n  size: [90000, 90000]\nheights: heights.csv\n",
+       "too large"},
       {std::string("format: ajl-scenario/1\n") + kGrid, "'heights'"},
       {std::string("format: ajl-scenario/1\n") + kGrid + "heights: missing.csv\n", "missing.csv"},
       {std::string("format: ajl-scenario/1\n") + kGrid + "heights: heights.csv\njammer:\n  tx_power_dbm: 3\n",
