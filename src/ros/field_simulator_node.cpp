@@ -1,0 +1,158 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "active_jammer_localization/ros/field_simulator_node.h"
+
+#include <geometry_msgs/TransformStamped.h>
+#include <tf2/exceptions.h>
+
+#include <exception>
+#include <memory>
+#include <stdexcept>
+
+#include "active_jammer_localization/field/field_map.h"
+
+namespace active_jammer_localization
+{
+RssReading toRssReadingMsg(const field::Reading& reading, const std::string& frame_id, const ros::Time& stamp,
+                           double receiver_z)
+{
+  RssReading msg;
+  msg.header.frame_id = frame_id;
+  msg.header.stamp = stamp;
+  msg.position.x = reading.x;
+  msg.position.y = reading.y;
+  msg.position.z = receiver_z;
+  msg.rss_dbm = reading.rss_dbm;
+  msg.variance = reading.variance;
+  return msg;
+}
+
+FieldSimulatorNode::FieldSimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {}
+
+bool FieldSimulatorNode::loadParams()
+{
+  if (!pnh_.getParam("scenario", scenario_) || scenario_.empty())
+  {
+    ROS_FATAL_STREAM("field_simulator: required parameter ~scenario (scenario directory or YAML) is not set");
+    return false;
+  }
+  pnh_.param<std::string>("map_frame", map_frame_, "");
+  pnh_.param<std::string>("base_frame", base_frame_, "base_link");
+  pnh_.param("rate", rate_hz_, 1.0);
+  pnh_.param("seed", seed_, 1);
+  pnh_.param("noise_variance", noise_variance_, -1.0);
+  pnh_.param<std::string>("field_source", field_source_, "auto");
+  pnh_.param("builtin_path_loss_exponent", builtin_.path_loss_exponent, builtin_.path_loss_exponent);
+  pnh_.param("builtin_wall_loss_db", builtin_.wall_loss_db, builtin_.wall_loss_db);
+  pnh_.param("builtin_max_walls", builtin_.max_walls, builtin_.max_walls);
+  if (!(rate_hz_ > 0.0))
+  {
+    ROS_FATAL_STREAM("field_simulator: ~rate must be > 0 (got " << rate_hz_ << ")");
+    return false;
+  }
+  if (field_source_ != "auto" && field_source_ != "file" && field_source_ != "builtin")
+  {
+    ROS_FATAL_STREAM("field_simulator: ~field_source must be auto, file or builtin (got '" << field_source_ << "')");
+    return false;
+  }
+  return true;
+}
+
+bool FieldSimulatorNode::initialize()
+{
+  if (!loadParams())
+    return false;
+  field::FieldMapConstPtr f;
+  std::string how;
+  try
+  {
+    world::WorldParams wp;
+    const world::Scenario s = world::loadScenario(scenario_);
+    const bool use_file = field_source_ == "file" || (field_source_ == "auto" && !s.field_path.empty());
+    wp.build_octree = !use_file;  // the built-in model needs the OctoMap; a field file does not
+    world_ = world::WorldModel::fromScenario(s, wp);
+    if (use_file)
+    {
+      f = std::make_shared<field::FieldMap>(field::FieldMap::fromWorld(world_));
+      how = "field " + s.field_path;
+    }
+    else
+    {
+      field::PropagationParams p = field::PropagationParams::fromScenario(s);
+      p.path_loss_exponent = builtin_.path_loss_exponent;
+      p.wall_loss_db = builtin_.wall_loss_db;
+      p.max_walls = builtin_.max_walls;
+      f = std::make_shared<field::FieldMap>(field::PropagationModel::makeField(world_, p));
+      how = "built-in model (gamma " + std::to_string(p.path_loss_exponent) + ", wall loss " +
+            std::to_string(p.wall_loss_db) + " dB)";
+    }
+    field::MeasurementParams mp = field::MeasurementParams::fromScenario(s.measurement);
+    if (noise_variance_ >= 0.0)
+      mp.noise_variance = noise_variance_;
+    sim_ = std::make_unique<field::MeasurementSimulator>(f, mp, static_cast<std::uint64_t>(seed_));
+    receiver_z_ = world_.groundZ() + s.measurement.receiver_height;
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL_STREAM("field_simulator: cannot load scenario '" << scenario_ << "': " << e.what());
+    return false;
+  }
+  for (const auto& w : world_.warnings())
+    ROS_WARN_STREAM("field_simulator: " << w);
+  if (map_frame_.empty())
+    map_frame_ = world_.scenario().frame_id;
+
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_);
+  pub_ = nh_.advertise<RssReading>("rss", 10);
+  timer_ = nh_.createTimer(ros::Duration(1.0 / rate_hz_), &FieldSimulatorNode::onTimer, this);
+  ROS_INFO_STREAM("field_simulator: '" << world_.scenario().name << "' from " << how << ", noise variance "
+                                       << sim_->params().noise_variance << " dB^2, floor "
+                                       << (sim_->params().floor_dbm ? std::to_string(*sim_->params().floor_dbm)
+                                                                     : std::string("none"))
+                                       << ", " << rate_hz_ << " Hz, pose " << map_frame_ << " -> " << base_frame_
+                                       << ", seed " << seed_);
+  return true;
+}
+
+bool FieldSimulatorNode::publishOnce()
+{
+  geometry_msgs::TransformStamped t;
+  try
+  {
+    t = tf_buffer_.lookupTransform(map_frame_, base_frame_, ros::Time(0));
+  }
+  catch (const tf2::TransformException& e)
+  {
+    ROS_WARN_STREAM_THROTTLE(5.0, "field_simulator: no pose " << map_frame_ << " -> " << base_frame_ << ": "
+                                                              << e.what());
+    return false;
+  }
+  const double x = t.transform.translation.x, y = t.transform.translation.y;
+  field::Reading r;
+  try
+  {
+    r = sim_->readAt(x, y);
+  }
+  catch (const std::out_of_range& e)
+  {
+    ROS_WARN_STREAM_THROTTLE(5.0, "field_simulator: robot at (" << x << ", " << y << ") is off the map, no reading");
+    return false;
+  }
+  catch (const std::invalid_argument& e)
+  {
+    ROS_WARN_STREAM_THROTTLE(5.0, "field_simulator: robot at (" << x << ", " << y
+                                                                << ") is inside a building, no reading");
+    return false;
+  }
+  const ros::Time stamp = t.header.stamp.isZero() ? ros::Time::now() : t.header.stamp;
+  pub_.publish(toRssReadingMsg(r, map_frame_, stamp, receiver_z_));
+  if (published_++ == 0)
+    ROS_INFO_STREAM("field_simulator: first reading " << r.rss_dbm << " dBm at (" << x << ", " << y << ")");
+  return true;
+}
+
+void FieldSimulatorNode::onTimer(const ros::TimerEvent&)
+{
+  publishOnce();
+}
+
+}  // namespace active_jammer_localization
