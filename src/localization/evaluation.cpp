@@ -509,8 +509,8 @@ OUT/iterations.csv, summary.csv, table.md, timing.md (+ kappa_sweep.csv, figures
   --shard i/N             run trials t with t % N == i-1 (1 <= i <= N); merge the shards with --merge
   --no-plots              do not call scripts/plot_results.py     --no-progress   no progress bar
 Overrides of the profile (ablation):
-  --mean zero|constant|log_distance   --floor-noise on|off      --refit-every K     --refit-cold on|off
-  --restarts R            --warm-restarts R       --max-fit-iterations N
+  --mean zero|constant|log_distance   --floor-noise on|off      --refit-every K  --refit-growth G  --refit-cold on|off
+  --restarts R  --warm-restarts R  --max-fit-iterations N  --warm-max-fit-iterations N
   --exploit on|off        --exploit-radius M      --region-beta B
   --b0 N  --bn N  --delta STEPS|inf  --lambda-len X  --lambda-info X  --noise-variance DB2 (<=0: scenario's)
   --acquisition ucb|ei|pi|thompson   --connectivity 4|8
@@ -644,6 +644,11 @@ EvalOptions parseEvalArgs(const std::vector<std::string>& args)
       const long k = parseInt(a, value());
       overrides.push_back([k](LocalizerParams& p) { p.refit_every = static_cast<int>(k); });
     }
+    else if (a == "--refit-growth")
+    {
+      const double d = parseDouble(a, value());
+      overrides.push_back([d](LocalizerParams& p) { p.refit_growth = d; });
+    }
     else if (a == "--refit-cold")
     {
       const bool b = parseBool(a, value());
@@ -663,6 +668,11 @@ EvalOptions parseEvalArgs(const std::vector<std::string>& args)
     {
       const long k = parseInt(a, value());
       overrides.push_back([k](LocalizerParams& p) { p.max_fit_iterations = static_cast<int>(k); });
+    }
+    else if (a == "--warm-max-fit-iterations")
+    {
+      const long k = parseInt(a, value());
+      overrides.push_back([k](LocalizerParams& p) { p.warm_max_fit_iterations = static_cast<int>(k); });
     }
     else if (a == "--exploit")
     {

@@ -25,13 +25,13 @@ double msSince(Clock::time_point t0)
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-gp::FitParams fitParamsOf(const LocalizerParams& p)
+gp::FitParams fitParamsOf(const LocalizerParams& p, bool warm)
 {
   gp::FitParams f;
   f.restarts = p.restarts;
   f.warm_restarts = p.warm_restarts;
   f.seed = p.seed;
-  f.max_iterations = p.max_fit_iterations;
+  f.max_iterations = warm ? p.warm_max_fit_iterations : p.max_fit_iterations;
   return f;
 }
 
@@ -59,7 +59,8 @@ JammerLocalizer::JammerLocalizer(const world::WorldModel& world, const Localizer
   , params_(validated(params))
   , features_(world.gpFeatures())
   , floor_(world.scenario().measurement.floor_dbm)
-  , fitter_(fitParamsOf(params))
+  , fitter_(fitParamsOf(params, false))
+  , warm_fitter_(fitParamsOf(params, true))
   , fit_rng_(params.seed * 2654435761u + 17u)
   , strategy_rng_(params.seed * 2246822519u + 3u)
 {
@@ -152,7 +153,8 @@ void JammerLocalizer::fitAll(bool cold)
     if (cold)
       gp_ = makeRegressor();
     gp_.fit(X, y, w);
-    const gp::FitResult res = fitter_.fit(gp_, cold ? params_.restarts : params_.warm_restarts, fit_rng_);
+    const gp::FitResult res = cold ? fitter_.fit(gp_, params_.restarts, fit_rng_)
+                                   : warm_fitter_.fit(gp_, params_.warm_restarts, fit_rng_);
     if (!res.optimized && n >= 2)
       ++fit_failures_;
   }
@@ -195,11 +197,16 @@ bool JammerLocalizer::update()
   pending_.clear();
 
   const bool first = updates_ == 0;
-  const bool refit = first || (updates_ % params_.refit_every == 0);
+  const long n = static_cast<long>(y_all_.size());
+  const bool refit = first || updates_ - last_refit_update_ >= params_.refit_every ||
+                     (params_.refit_growth > 0.0 &&
+                      static_cast<double>(n) >= (1.0 + params_.refit_growth) * static_cast<double>(last_refit_n_));
   auto t0 = Clock::now();
   if (refit)
   {
     fitAll(first || params_.refit_cold);
+    last_refit_update_ = updates_;
+    last_refit_n_ = n;
     times_.refit_ms = msSince(t0);
     t0 = Clock::now();
     cache_->rebuild(gp_);
@@ -302,7 +309,10 @@ StepResult JammerLocalizer::plan()
         acquisition_map_[k] = lowest;
 
     const Estimates& e = estimates_;
-    if (params_.exploit && !e.region.empty() && std::isfinite(e.region_radius_m) &&
+    // Exploit only when the small region is backed by data: the best reading lies inside the exploit disc.
+    const bool backed = e.boe.valid && e.sme.valid &&
+                        std::hypot(e.boe.x - e.sme.x, e.boe.y - e.sme.y) <= params_.exploit_radius_m;
+    if (params_.exploit && backed && !e.region.empty() && std::isfinite(e.region_radius_m) &&
         e.region_radius_m <= params_.exploit_radius_m)
     {
       // Exploitation: the highest-mean unmeasured cell of the small credible region (else its best acquisition).

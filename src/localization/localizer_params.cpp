@@ -43,9 +43,11 @@ LocalizerParams bestProfile()
   LocalizerParams p;
   p.mean = MeanKind::LogDistance;
   p.floor_noise = true;
-  p.refit_every = 5;
+  p.refit_every = 10;
+  p.refit_growth = 0.2;
   p.refit_cold = false;
   p.warm_restarts = 1;
+  p.warm_max_fit_iterations = 50;
   p.exploit = true;
   return p;
 }
@@ -83,7 +85,8 @@ void validate(const LocalizerParams& p)
   require(p.floor_band_db >= 0.0 && p.floor_noise_factor >= 1.0, "floor_band_db >= 0, floor_noise_factor >= 1");
   require(p.restarts >= 0 && p.warm_restarts >= 0, "restarts must be >= 0");
   require(p.refit_every >= 1, "refit_every must be >= 1");
-  require(p.max_fit_iterations >= 1, "max_fit_iterations must be >= 1");
+  require(p.refit_growth >= 0.0 && std::isfinite(p.refit_growth), "refit_growth must be finite and >= 0");
+  require(p.max_fit_iterations >= 1 && p.warm_max_fit_iterations >= 1, "max_fit_iterations must be >= 1");
   require(p.exploit_radius_m >= 0.0 && p.region_beta >= 0.0, "exploit_radius_m, region_beta must be >= 0");
   require(p.stop_window >= 1 && p.stop_radius_m >= 0.0 && p.stop_region_m >= 0.0, "stop rule values");
 }

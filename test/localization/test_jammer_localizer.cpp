@@ -121,11 +121,45 @@ TEST(JammerLocalizer, PlanGivesBnWaypointsInFAndMovesTheAgent)
   }
 }
 
+namespace
+{
+JammerLocalizer runSteps(const world::WorldModel& w, const LocalizerParams& p, int steps)
+{
+  JammerLocalizer loc(w, p, w.feasibleSet().cell(0));
+  addBump(loc, w, 100, 20);
+  loc.update();
+  for (int n = 1; n <= steps; ++n)
+  {
+    const StepResult s = loc.plan();
+    for (const world::Cell& c : s.waypoints)
+    {
+      Reading r;
+      r.x = w.geometry().centerX(c.i);
+      r.y = w.geometry().centerY(c.j);
+      r.rss_dbm = -80.0;
+      loc.addReading(r);
+    }
+    loc.update();
+  }
+  return loc;
+}
+}  // namespace
+
+TEST(JammerLocalizer, RefitOnDataGrowth)
+{
+  LocalizerParams p = bestProfile();
+  p.refit_every = 100;
+  p.refit_growth = 0.5;  // 21 readings at the cold fit: the next refit once n >= 31.5, i.e. at n = 33
+  const JammerLocalizer loc = runSteps(tinyWorld(), p, 7);
+  EXPECT_EQ(loc.refits(), 2);
+}
+
 TEST(JammerLocalizer, RefitPolicyCountsRefits)
 {
   const world::WorldModel& w = tinyWorld();
   LocalizerParams p = bestProfile();
   p.refit_every = 3;
+  p.refit_growth = 0.0;
   JammerLocalizer loc(w, p, w.feasibleSet().cell(0));
   addBump(loc, w, 100, 20);
   loc.update();

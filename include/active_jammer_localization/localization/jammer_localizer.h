@@ -168,6 +168,7 @@ private:
   gp::GpRegressor gp_;
   Eigen::VectorXd initial_hyperparameters_;
   gp::HyperparameterFitter fitter_;
+  gp::HyperparameterFitter warm_fitter_;
   std::mt19937 fit_rng_;
   std::mt19937 strategy_rng_;
   acquisition::AcquisitionFunctionPtr acquisition_;
@@ -189,6 +190,8 @@ private:
   ReadingCounters counters_;
   int updates_ = 0;
   int refits_ = 0;
+  int last_refit_update_ = 0;
+  long last_refit_n_ = 0;
   int fit_failures_ = 0;
 };
 

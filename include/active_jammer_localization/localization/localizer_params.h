@@ -59,16 +59,22 @@ struct LocalizerParams
   double floor_noise_factor = 10.0; //!< [-]
   int restarts = 3;                 //!< random restarts of a cold fit (D0, and every refit when refit_cold) [3]
   int warm_restarts = 1;            //!< random restarts of a warm refit (refit_cold = false) [1]
-  int refit_every = 1;              //!< re-optimise hyperparameters every k-th update, incremental between [1 = paper]
+  int refit_every = 1;              //!< re-optimise hyperparameters at least every k-th update, incremental between [1 = paper]
+  /** @brief Also refit as soon as the data grew by this fraction since the last refit (0 = off): hyperparameters
+   *         move most while n is small, so refits concentrate early. [0 = paper] */
+  double refit_growth = 0.0;
   /** @brief true: every refit starts from the initial hyperparameters with `restarts` restarts (scikit-learn
    *         refitting a fresh GaussianProcessRegressor, the paper); false: warm start from the last optimum. */
   bool refit_cold = true;
-  int max_fit_iterations = 100;     //!< L-BFGS-B iterations per start [100]
+  int max_fit_iterations = 100;     //!< L-BFGS-B iterations per start of a cold fit [100]
+  /** @brief L-BFGS-B iterations per start of a warm refit (it starts next to the last optimum) [100 = paper] */
+  int warm_max_fit_iterations = 100;
 
   // --- Exploitation (ours) ---
   /** @brief When the credible region (cells whose UCB reaches the best LCB, beta = region_beta) fits in a disc of
    *         exploit_radius_m around the SME estimate, target the highest-mean unmeasured cell of the region instead
-   *         of the UCB argmax, so that readings land on the peak. Only for acquisition-driven strategies. [false] */
+   *         of the UCB argmax, so that readings land on the peak. Only when the best reading so far also lies in that
+   *         disc (the model's peak is backed by a measurement), and only for acquisition-driven strategies. [false] */
   bool exploit = false;
   double exploit_radius_m = 12.0;   //!< [m]
   double region_beta = 2.0;         //!< credible region: mu + beta sigma >= max(mu - beta sigma) [-]
@@ -85,8 +91,8 @@ struct LocalizerParams
  *         iteration, UCB kappa = 2, A-UCB* delta = 50, b0 = 35, b_n = 2). */
 LocalizerParams paperProfile();
 
-/** @brief Our default: physics mean, floor noise, warm refits every 5 updates with incremental updates between,
- *         and the exploitation step. */
+/** @brief Our default: physics mean, floor noise, warm refits when the data grew by 20 % (at most every 10 updates)
+ *         with rank-b updates between, and the exploitation step. */
 LocalizerParams bestProfile();
 
 /** @brief "paper" or "best". @throw std::invalid_argument naming the value */
