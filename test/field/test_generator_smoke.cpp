@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Smoke test of scripts/make_scenario.py (Sionna RT): generates a small scenario into a temp directory and
+// reads it back through the world and field modules. Skipped, with the reason printed, when Sionna is not
+// installed (CI does not need it). Python: $AJL_SIONNA_PYTHON, else <repo>/.venv-sionna/bin/python.
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "active_jammer_localization/field/field_map.h"
+#include "active_jammer_localization/world/world_model.h"
+#include "field/field_fixtures.h"
+
+namespace field = active_jammer_localization::field;
+namespace world = active_jammer_localization::world;
+
+namespace
+{
+std::string sionnaPython()
+{
+  const char* env = std::getenv("AJL_SIONNA_PYTHON");
+  return env ? env : std::string(AJL_SOURCE_DIR) + "/.venv-sionna/bin/python";
+}
+
+std::string readAll(const std::string& path)
+{
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+TEST(GeneratorSmoke, MakesALoadableScenario)
+{
+  const std::string py = sionnaPython();
+  if (!std::filesystem::exists(py))
+    GTEST_SKIP() << "Sionna RT not installed (no " << py << "); run scripts/make_scenario.py --setup-venv";
+  if (std::system((py + " -c 'import sionna.rt' > /dev/null 2>&1").c_str()) != 0)
+    GTEST_SKIP() << py << " cannot import sionna.rt; run scripts/make_scenario.py --setup-venv";
+  ajl_field_test::TempDir dir;
+  const std::string out = dir.file("smoke");
+  const std::string cmd = py + " " + AJL_SOURCE_DIR + "/scripts/make_scenario.py --scene simple_street_canyon " +
+                          "--out " + out + " --area -60 -20 -20 20 --jammer -45 1 --samples 3e5 --seed 3 > " +
+                          dir.file("log.txt") + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << readAll(dir.file("log.txt"));
+  for (const char* f : {"scenario.yaml", "heights.csv", "field.csv", "buildings.ply", "preview.png", "README.md"})
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  const std::string log = readAll(dir.file("log.txt"));
+  EXPECT_NE(log.find("free-space check"), std::string::npos) << log;
+  EXPECT_NE(log.find("free-space check PASS"), std::string::npos) << log;
+
+  const world::WorldModel w = world::WorldModel::load(out);
+  const field::FieldMap f = field::FieldMap::fromWorld(w);
+  EXPECT_EQ(w.geometry().nx, 20);
+  EXPECT_EQ(w.geometry().ny, 20);
+  EXPECT_GT(w.obstacleShare(), 0.1);  // the canyon's building blocks are in the area
+  const world::Cell c = f.argmax(w.feasibleSet());
+  const auto& jp = w.scenario().jammer->position;
+  EXPECT_LE(std::hypot(w.geometry().centerX(c.i) - jp[0], w.geometry().centerY(c.j) - jp[1]), 10.0);
+  EXPECT_NEAR(jp[2] - w.groundZ(), 3.0, 0.1);  // jammer 3 m above the ground, off the receiver plane
+}
