@@ -24,7 +24,7 @@ void usage(std::FILE* out)
   std::fprintf(out,
                "usage: ajl_map_info --scenario DIR_OR_YAML [--png-grid FILE] [--png-heights FILE]\n"
                "                    [--height-feature max|blur|literal] [--feature-radius M]\n"
-               "                    [--octree-resolution M] [--no-octree]\n"
+               "                    [--octree-resolution M] [--min-cover SHARE] [--no-octree]\n"
                "Prints grid size, obstacle share, |F|, buildings, height range and the time of each load stage.\n");
 }
 
@@ -83,6 +83,8 @@ int main(int argc, char** argv)
       }
       else if (a == "--feature-radius")
         params.height_feature_radius_m = parseDouble(a, value());
+      else if (a == "--min-cover")
+        params.projection_min_cover = parseDouble(a, value());
       else if (a == "--octree-resolution")
         params.octree_resolution_m = parseDouble(a, value());
       else if (a == "--no-octree")

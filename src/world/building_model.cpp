@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "active_jammer_localization/world/scenario.h"
@@ -185,34 +186,69 @@ double lowestOccupiedZ(const octomap::OcTree& tree)
   return std::isfinite(z) ? z : std::numeric_limits<double>::quiet_NaN();
 }
 
-std::vector<float> projectOctomap(const octomap::OcTree& tree, const GridGeometry& g, double ground_z)
+std::vector<float> cellHeightsFromColumns(const ColumnRaster& columns, const GridGeometry& g, double ground_z,
+                                          double min_cover)
 {
   std::vector<float> heights(g.cellCount(), 0.0f);
+  const double r = columns.resolution;
+  // Column range whose centres (key0 + c + 0.5) r lie in [lo, hi).
+  auto range = [r](double lo, double hi, int key0, int n, int& c0, int& c1) {
+    c0 = std::max(0, static_cast<int>(std::ceil(lo / r - key0 - 0.5 - kEps)));
+    c1 = std::min(n - 1, static_cast<int>(std::ceil(hi / r - key0 - 0.5 - kEps)) - 1);
+  };
+  std::vector<float> in_cell;
+  for (int j = 0; j < g.ny; ++j)
+  {
+    int cj0 = 0, cj1 = -1;
+    range(g.origin_y + j * g.resolution, g.origin_y + (j + 1) * g.resolution, columns.key_y0, columns.ny, cj0, cj1);
+    for (int i = 0; i < g.nx; ++i)
+    {
+      int ci0 = 0, ci1 = -1;
+      range(g.origin_x + i * g.resolution, g.origin_x + (i + 1) * g.resolution, columns.key_x0, columns.nx, ci0, ci1);
+      in_cell.clear();
+      for (int cj = cj0; cj <= cj1; ++cj)
+        for (int ci = ci0; ci <= ci1; ++ci)
+        {
+          const float t = columns.top[static_cast<std::size_t>(cj) * columns.nx + ci];
+          in_cell.push_back(std::isnan(t) ? 0.0f : std::max(0.0f, static_cast<float>(t - ground_z)));
+        }
+      if (in_cell.empty())
+        continue;
+      const std::size_t k =
+          std::clamp<std::size_t>(static_cast<std::size_t>(std::ceil(min_cover * in_cell.size() - kEps)), 1,
+                                  in_cell.size());
+      std::nth_element(in_cell.begin(), in_cell.begin() + (k - 1), in_cell.end(), std::greater<float>());
+      heights[static_cast<std::size_t>(j) * g.nx + i] = in_cell[k - 1];
+    }
+  }
+  return heights;
+}
+
+std::vector<float> projectOctomap(const octomap::OcTree& tree, const GridGeometry& g, double ground_z,
+                                  double min_cover)
+{
+  ColumnRaster columns = ColumnRaster::covering(g, tree.getResolution());
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it)
   {
     if (!tree.isNodeOccupied(*it))
       continue;
     const double half = 0.5 * it.getSize();
-    const double top = it.getZ() + half - ground_z;
-    if (top <= 0.0)
-      continue;
-    // Cells overlapping the leaf's footprint with positive area (touching edges do not count).
-    const double fx0 = (it.getX() - half - g.origin_x) / g.resolution;
-    const double fx1 = (it.getX() + half - g.origin_x) / g.resolution;
-    const double fy0 = (it.getY() - half - g.origin_y) / g.resolution;
-    const double fy1 = (it.getY() + half - g.origin_y) / g.resolution;
-    const int i0 = std::max(0, static_cast<int>(std::floor(fx0 + kEps)));
-    const int i1 = std::min(g.nx - 1, static_cast<int>(std::ceil(fx1 - kEps)) - 1);
-    const int j0 = std::max(0, static_cast<int>(std::floor(fy0 + kEps)));
-    const int j1 = std::min(g.ny - 1, static_cast<int>(std::ceil(fy1 - kEps)) - 1);
+    const float top = static_cast<float>(it.getZ() + half);
+    // Columns whose centres lie inside the leaf's footprint (leaves are aligned to the voxel grid).
+    const double r = columns.resolution;
+    const int i0 = std::max(0, static_cast<int>(std::ceil((it.getX() - half) / r - columns.key_x0 - 0.5)));
+    const int i1 = std::min(columns.nx - 1, static_cast<int>(std::floor((it.getX() + half) / r - columns.key_x0 - 0.5)));
+    const int j0 = std::max(0, static_cast<int>(std::ceil((it.getY() - half) / r - columns.key_y0 - 0.5)));
+    const int j1 = std::min(columns.ny - 1, static_cast<int>(std::floor((it.getY() + half) / r - columns.key_y0 - 0.5)));
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i)
       {
-        float& h = heights[static_cast<std::size_t>(j) * g.nx + i];
-        h = std::max(h, static_cast<float>(top));
+        float& t = columns.top[static_cast<std::size_t>(j) * columns.nx + i];
+        if (std::isnan(t) || top > t)
+          t = top;
       }
   }
-  return heights;
+  return cellHeightsFromColumns(columns, g, ground_z, min_cover);
 }
 
 }  // namespace world

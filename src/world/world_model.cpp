@@ -82,22 +82,14 @@ int countObstacleComponents(const GridGeometry& g, const std::vector<std::uint8_
   return count;
 }
 
-/** Cells where the columns' obstacles (roof above ground + min_h over the cell) differ from the height raster's. */
+/** Cells where the columns' obstacles differ from the height raster's. */
 std::size_t countDisagreements(const ColumnRaster& columns, const GridGeometry& g, const std::vector<float>& heights,
-                               double ground_z, double min_h)
+                               double ground_z, const WorldParams& p)
 {
-  std::vector<std::uint8_t> mesh(g.cellCount(), 0);
-  for (int j = 0; j < columns.ny; ++j)
-    for (int i = 0; i < columns.nx; ++i)
-    {
-      const float top = columns.top[static_cast<std::size_t>(j) * columns.nx + i];
-      const Cell c = g.cellAt(columns.centerX(i), columns.centerY(j));
-      if (top - ground_z > min_h && g.contains(c))
-        mesh[g.linear(c)] = 1;
-    }
+  const std::vector<float> mesh = cellHeightsFromColumns(columns, g, ground_z, p.projection_min_cover);
   std::size_t n = 0;
   for (std::size_t k = 0; k < mesh.size(); ++k)
-    n += (mesh[k] != 0) != (heights[k] > min_h) ? 1 : 0;
+    n += (mesh[k] > p.obstacle_min_height_m) != (heights[k] > p.obstacle_min_height_m) ? 1 : 0;
   return n;
 }
 
@@ -125,8 +117,10 @@ WorldModel WorldModel::fromScenario(const Scenario& scenario, const WorldParams&
   const GridGeometry& g = scenario.grid;
   if (g.nx <= 0 || g.ny <= 0 || !(g.resolution > 0.0))
     throw ScenarioError(scenario.directory + "/scenario.yaml: key 'grid': invalid grid geometry");
-  if (!(params.octree_resolution_m >= 0.0) || !(params.obstacle_min_height_m >= 0.0))
-    throw std::invalid_argument("WorldParams: octree_resolution_m and obstacle_min_height_m must be >= 0");
+  if (!(params.octree_resolution_m >= 0.0) || !(params.obstacle_min_height_m >= 0.0) ||
+      !(params.projection_min_cover > 0.0 && params.projection_min_cover <= 1.0))
+    throw std::invalid_argument("WorldParams: octree_resolution_m and obstacle_min_height_m must be >= 0, "
+                                "projection_min_cover in (0, 1]");
 
   WorldModel w;
   w.scenario_ = scenario;
@@ -190,7 +184,7 @@ WorldModel WorldModel::fromScenario(const Scenario& scenario, const WorldParams&
       if (have_heights)
       {
         // SCENARIO_FORMAT.md: heights.csv wins; a disagreement is worth a warning, never a refusal.
-        const std::size_t n = countDisagreements(columns, g, w.heights_, w.ground_z_, params.obstacle_min_height_m);
+        const std::size_t n = countDisagreements(columns, g, w.heights_, w.ground_z_, params);
         if (n > 0)
           w.warnings_.push_back(path + " and " + scenario.heights_path + " disagree on " + std::to_string(n) +
                                 " of " + std::to_string(g.cellCount()) + " obstacle cells; heights.csv is used");
@@ -203,7 +197,7 @@ WorldModel WorldModel::fromScenario(const Scenario& scenario, const WorldParams&
     }
     if (!have_heights)
     {
-      w.heights_ = projectOctomap(*tree, g, w.ground_z_);
+      w.heights_ = projectOctomap(*tree, g, w.ground_z_, params.projection_min_cover);
       timer.lap("project octree");
     }
   }
@@ -231,7 +225,8 @@ WorldModel WorldModel::fromScenario(const Scenario& scenario, const WorldParams&
 bool WorldModel::fromOctomap(const octomap::OcTree& tree, const GridGeometry& geometry, const WorldParams& params,
                              WorldModel& out)
 {
-  if (geometry.nx <= 0 || geometry.ny <= 0 || !(geometry.resolution > 0.0))
+  if (geometry.nx <= 0 || geometry.ny <= 0 || !(geometry.resolution > 0.0) ||
+      !(params.projection_min_cover > 0.0 && params.projection_min_cover <= 1.0))
     return false;
   WorldModel w;
   w.scenario_.name = "octomap";
@@ -240,7 +235,7 @@ bool WorldModel::fromOctomap(const octomap::OcTree& tree, const GridGeometry& ge
   StageTimer timer(w.timings_);
   const double low = lowestOccupiedZ(tree);
   w.ground_z_ = std::isnan(params.ground_z_m) ? (std::isnan(low) ? 0.0 : low) : params.ground_z_m;
-  w.heights_ = projectOctomap(tree, geometry, w.ground_z_);
+  w.heights_ = projectOctomap(tree, geometry, w.ground_z_, params.projection_min_cover);
   timer.lap("project octree");
   w.obstacle_.resize(w.heights_.size());
   for (std::size_t k = 0; k < w.heights_.size(); ++k)

@@ -44,6 +44,27 @@ TEST(BuildingModel, ProjectionOfKnownBoxesGivesExactlyTheirCells)
     }
 }
 
+TEST(BuildingModel, PartlyCoveredCellsFollowTheCoverShare)
+{
+  // 1 m voxels, 2 m cells: 4 columns per cell. Cell (1,1) gets 1 column, cell (3,1) 2 columns, cell (1,3) 3.
+  const auto g = ajl_test::grid(5, 5);
+  octomap::OcTree tree(1.0);
+  addBox(tree, {2, 2, 3, 3, 0, 6});
+  addBox(tree, {6, 2, 7, 4, 0, 6});
+  addBox(tree, {2, 6, 4, 7, 0, 6});
+  addBox(tree, {2, 7, 3, 8, 0, 6});
+  const auto at = [&](const std::vector<float>& h, int i, int j) { return h[g.linear({i, j})]; };
+  const auto any = world::projectOctomap(tree, g, 0.0, 1e-6);
+  const auto half = world::projectOctomap(tree, g, 0.0, 0.5);
+  const auto most = world::projectOctomap(tree, g, 0.0, 0.75);
+  EXPECT_FLOAT_EQ(at(any, 1, 1), 6.0f);
+  EXPECT_FLOAT_EQ(at(half, 1, 1), 0.0f);
+  EXPECT_FLOAT_EQ(at(half, 3, 1), 6.0f);
+  EXPECT_FLOAT_EQ(at(most, 3, 1), 0.0f);
+  EXPECT_FLOAT_EQ(at(most, 1, 3), 6.0f);
+  EXPECT_FLOAT_EQ(at(any, 0, 0), 0.0f);
+}
+
 TEST(BuildingModel, ProjectionHonoursGroundAndIgnoresFreeVoxels)
 {
   const auto g = ajl_test::grid(4, 4);

@@ -83,11 +83,24 @@ std::unique_ptr<octomap::OcTree> readOctomapFile(const std::string& path);
 double lowestOccupiedZ(const octomap::OcTree& tree);
 
 /**
- * @brief Project an OctoMap onto a grid (grid_map fromOctomap style): per cell, the highest top of the
- *        occupied leaves that overlap the cell's area with positive area, minus ground_z; 0 when none.
+ * @brief Per-cell building heights from voxel columns: the k-th highest roof (minus ground_z, 0 for a free
+ *        column) among the columns whose centres lie in the cell, k = max(1, ceil(min_cover * columns in cell)).
+ *
+ * A cell is then an obstacle (height > h) exactly when at least a min_cover share of its columns has a roof
+ * above ground + h. min_cover = 0.5 approximates centre sampling (what heights.csv holds); min_cover -> 0
+ * marks every cell a building touches.
  * @return building height per cell [m], raster order
  */
-std::vector<float> projectOctomap(const octomap::OcTree& tree, const GridGeometry& geometry, double ground_z);
+std::vector<float> cellHeightsFromColumns(const ColumnRaster& columns, const GridGeometry& geometry, double ground_z,
+                                          double min_cover);
+
+/**
+ * @brief Project an OctoMap onto a grid (grid_map fromOctomap style): the roof of every voxel column (top of
+ *        its highest occupied leaf), then cellHeightsFromColumns() at the tree's resolution.
+ * @return building height per cell [m], raster order
+ */
+std::vector<float> projectOctomap(const octomap::OcTree& tree, const GridGeometry& geometry, double ground_z,
+                                  double min_cover = 0.5);
 
 }  // namespace world
 }  // namespace active_jammer_localization

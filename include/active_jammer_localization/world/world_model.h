@@ -48,6 +48,12 @@ struct WorldParams
   HeightFeature height_feature = HeightFeature::NeighbourhoodMax;
   /** @brief Radius of the NeighbourhoodMax disc, 2 sigma of the Blurred kernel [m]. */
   double height_feature_radius_m = 10.0;
+  /**
+   * @brief Share of a cell's voxel columns that must have a roof above ground + obstacle_min_height_m for a
+   *        projected cell to be an obstacle, (0,1]. 0.5 matches heights.csv's centre sampling best; a tiny value
+   *        (e.g. 1e-6) marks every cell a building touches.
+   */
+  double projection_min_cover = 0.5;
   /** @brief OctoMap voxel size [m]; 0 = half the grid resolution (2x2 voxel columns per cell). */
   double octree_resolution_m = 0.0;
   /** @brief Ground elevation in the map frame for mesh/.bt/.osm models [m]; NaN = lowest point of the model. */
@@ -67,7 +73,8 @@ struct WorldParams
  *
  * Obstacles come from heights.csv when the scenario has one (SCENARIO_FORMAT.md), else from projecting the
  * OctoMap built from `buildings` (.ply/.obj mesh, .bt/.ot OctoMap, .osm footprints): a cell is an obstacle
- * when an occupied voxel overlapping the cell's area reaches higher than ground + obstacle_min_height_m.
+ * when at least projection_min_cover of its voxel columns have occupied voxels reaching higher than
+ * ground + obstacle_min_height_m (see cellHeightsFromColumns()).
  * Heights from a projection are quantised to the voxel size. Immutable after construction; cheap to move.
  */
 class WorldModel
