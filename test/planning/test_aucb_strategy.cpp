@@ -20,7 +20,7 @@ TEST(AucbStrategy, CutsAtDeltaAndMeasuresAtUniformWaypoints)
   p.measurements = 2;
   AucbStrategy limited(p);
   AucbStrategy unlimited(p, true);
-  AucbStarPlanner& reference = *std::make_shared<AucbStarPlanner>(makeGridSpaceInformation(g.feasible));
+  AucbStarPlanner reference(makeGridSpaceInformation(g.feasible));
   int cut_cases = 0;
   for (int trial = 0; trial < 30; ++trial)
   {
