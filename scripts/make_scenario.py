@@ -122,6 +122,8 @@ def parse_args(argv):
     p.add_argument("--hole-neighbours", type=int, default=6,
                    help="an unreached free cell with at least this many reached free neighbours is a Monte-Carlo "
                         "hole and gets their power mean (default 6; 9 disables)")
+    p.add_argument("--allow-enclosed-jammer", action="store_true",
+                   help="accept a jammer outside the largest connected free region (e.g. in a courtyard)")
     p.add_argument("--source", default="", help="extra text for scenario.yaml `source`")
     args = p.parse_args(argv)
     if not args.setup_venv:
@@ -509,6 +511,15 @@ def main(argv):
     if obstacle[jc[1], jc[0]]:
         raise SystemExit(f"make_scenario: --jammer {args.jammer} is inside a building "
                          f"(height {heights[jc[1], jc[0]]:.1f} m)")
+    # F is the largest connected free region (SCENARIO_FORMAT.md); a jammer in an enclosed courtyard could never
+    # be approached, and the field's maximum over F would lie far from it.
+    from scipy import ndimage
+    labels, n_comp = ndimage.label(free, structure=np.ones((3, 3), dtype=int))
+    if n_comp > 0:
+        largest = 1 + int(np.argmax(np.bincount(labels.ravel())[1:]))
+        if labels[jc[1], jc[0]] != largest and not args.allow_enclosed_jammer:
+            raise SystemExit(f"make_scenario: --jammer {args.jammer} is in an enclosed free region (courtyard), not "
+                             f"in the largest connected free region F; move it or pass --allow-enclosed-jammer")
     jgz = float(geom.ground_z(np.array([args.jammer[0]]), np.array([args.jammer[1]]))[0])
     jgz = 0.0 if np.isnan(jgz) else jgz
     jam = np.array([args.jammer[0], args.jammer[1], jgz + args.jammer_height])
