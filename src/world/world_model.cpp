@@ -181,6 +181,9 @@ WorldModel WorldModel::fromScenario(const Scenario& scenario, const WorldParams&
         w.ground_z_ = std::isnan(params.ground_z_m) ? min_z : params.ground_z_m;
         timer.lap("mesh import + rasterise");
       }
+      if (std::none_of(columns.top.begin(), columns.top.end(), [](float t) { return std::isfinite(t); }))
+        w.warnings_.push_back(path + ": no roof of the building model lies inside the grid (only walls, or the "
+                                     "model is outside grid.origin/size)");
       if (have_heights)
       {
         // SCENARIO_FORMAT.md: heights.csv wins; a disagreement is worth a warning, never a refusal.

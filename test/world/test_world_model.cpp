@@ -197,6 +197,17 @@ TEST(WorldModel, BrokenScenariosThrowScenarioError)
   EXPECT_THROW(world::WorldModel::load(d.path()), world::ScenarioError);
 }
 
+TEST(WorldModel, MeshOutsideTheGridLoadsWithAWarning)
+{
+  TempDir d;
+  ajl_test::writeBoxMesh(d.file("b.ply"), {{100, 100, 110, 110, 0, 10}}, false);
+  ajl_test::writeText(d.file("scenario.yaml"), ajl_test::scenarioYaml(ajl_test::grid(5, 5), "buildings: b.ply\n"));
+  const world::WorldModel w = world::WorldModel::load(d.path());
+  EXPECT_EQ(w.feasibleSet().size(), 25u);
+  ASSERT_EQ(w.warnings().size(), 1u);
+  EXPECT_NE(w.warnings()[0].find("no roof"), std::string::npos);
+}
+
 TEST(WorldModel, BinaryOctomapScenarioLoads)
 {
   TempDir d;
