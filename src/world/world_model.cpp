@@ -191,6 +191,7 @@ WorldModel WorldModel::fromScenario(const Scenario& scenario, const WorldParams&
         if (n > 0)
           w.warnings_.push_back(path + " and " + scenario.heights_path + " disagree on " + std::to_string(n) +
                                 " of " + std::to_string(g.cellCount()) + " obstacle cells; heights.csv is used");
+        timer.lap("compare with heights.csv");
       }
       if (params.build_octree || !have_heights)
       {
