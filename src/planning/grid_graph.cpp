@@ -9,16 +9,9 @@ namespace active_jammer_localization
 namespace planning
 {
 GridGraph::GridGraph(const world::FeasibleSet& feasible)
-  : geometry_(feasible.geometry()), index_of_linear_(feasible.indexRaster())
+  : geometry_(feasible.geometry()), index_of_linear_(feasible.indexRaster()), cells_(feasible.cells())
 {
   const std::size_t n = feasible.size();
-  ci_.resize(n);
-  cj_.resize(n);
-  for (std::size_t k = 0; k < n; ++k)
-  {
-    ci_[k] = feasible.cell(k).i;
-    cj_[k] = feasible.cell(k).j;
-  }
   offset_.resize(n + 1);
   orth_count_.resize(n);
   neighbour_.reserve(8 * n);
@@ -27,8 +20,8 @@ GridGraph::GridGraph(const world::FeasibleSet& feasible)
   for (std::size_t k = 0; k < n; ++k)
   {
     offset_[k] = static_cast<std::uint32_t>(neighbour_.size());
-    const int i = ci_[k];
-    const int j = cj_[k];
+    const int i = cells_[k].i;
+    const int j = cells_[k].j;
     for (const auto& d : kOrth)
     {
       const int nb = indexOf(world::Cell{i + d[0], j + d[1]});
@@ -56,10 +49,10 @@ int GridGraph::nearestIndex(const world::Cell& c) const
     return direct;
   int best = -1;
   long best_d2 = std::numeric_limits<long>::max();
-  for (std::size_t k = 0; k < ci_.size(); ++k)
+  for (std::size_t k = 0; k < cells_.size(); ++k)
   {
-    const long di = ci_[k] - c.i;
-    const long dj = cj_[k] - c.j;
+    const long di = cells_[k].i - c.i;
+    const long dj = cells_[k].j - c.j;
     const long d2 = di * di + dj * dj;
     if (d2 < best_d2)
     {

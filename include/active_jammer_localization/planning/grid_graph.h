@@ -27,7 +27,7 @@ public:
   /** @brief Build the neighbour lists of F. O(|F|). */
   explicit GridGraph(const world::FeasibleSet& feasible);
 
-  std::size_t size() const { return ci_.size(); }
+  std::size_t size() const { return cells_.size(); }
   const world::GridGeometry& geometry() const { return geometry_; }
   double resolution() const { return geometry_.resolution; }  //!< [m/cell]
 
@@ -37,12 +37,12 @@ public:
     return geometry_.contains(c) ? index_of_linear_[geometry_.linear(c)] : -1;
   }
   /** @brief Cell of F index k (no bounds check). */
-  world::Cell cell(int k) const { return world::Cell{ci_[k], cj_[k]}; }
-  int cellI(int k) const { return ci_[k]; }
-  int cellJ(int k) const { return cj_[k]; }
+  const world::Cell& cell(int k) const { return cells_[k]; }
+  int cellI(int k) const { return cells_[k].i; }
+  int cellJ(int k) const { return cells_[k].j; }
   /** @brief Map-frame centre of F cell k [m]. */
-  double centerX(int k) const { return geometry_.centerX(ci_[k]); }
-  double centerY(int k) const { return geometry_.centerY(cj_[k]); }
+  double centerX(int k) const { return geometry_.centerX(cells_[k].i); }
+  double centerY(int k) const { return geometry_.centerY(cells_[k].j); }
 
   /** @brief First neighbour slot of k. */
   std::uint32_t neighbourBegin(int k) const { return offset_[k]; }
@@ -68,8 +68,7 @@ public:
 private:
   world::GridGeometry geometry_;
   std::vector<int> index_of_linear_;
-  std::vector<int> ci_;
-  std::vector<int> cj_;
+  std::vector<world::Cell> cells_;  // i and j side by side: the heuristic reads both per neighbour
   std::vector<std::uint32_t> offset_;  // size()+1
   std::vector<std::uint8_t> orth_count_;
   std::vector<int> neighbour_;
