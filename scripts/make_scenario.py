@@ -57,11 +57,12 @@ def ensure_llvm():
     """Point Dr.Jit at an LLVM it can use (>= 16) unless the user already did."""
     if os.environ.get("DRJIT_LIBLLVM_PATH"):
         return
-    candidates = sorted(glob.glob("/usr/lib/x86_64-linux-gnu/libLLVM.so.19*") +
-                        glob.glob("/usr/lib/x86_64-linux-gnu/libLLVM-1[6-9]*.so*") +
-                        glob.glob("/usr/lib/llvm-1[6-9]/lib/libLLVM*.so*"))
-    if candidates:
-        os.environ["DRJIT_LIBLLVM_PATH"] = candidates[-1] if "so.19" not in candidates[0] else candidates[0]
+    for pattern in ("/usr/lib/x86_64-linux-gnu/libLLVM.so.19*", "/usr/lib/x86_64-linux-gnu/libLLVM-1[6-9].so*",
+                    "/usr/lib/llvm-1[6-9]/lib/libLLVM*.so*"):
+        found = sorted(glob.glob(pattern))
+        if found:
+            os.environ["DRJIT_LIBLLVM_PATH"] = found[-1]
+            return
 
 
 def import_sionna_or_reexec():

@@ -17,7 +17,7 @@ namespace world = active_jammer_localization::world;
 
 namespace
 {
-const char* const kBundled[] = {"tiny_canyon", "munich_core", "etoile_square"};
+const char* const kBundled[] = {"tiny_canyon", "munich_core", "etoile_square", "munich_large"};
 
 std::string mapDir(const std::string& name)
 {
