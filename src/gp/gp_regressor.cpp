@@ -9,6 +9,7 @@
 
 #include "active_jammer_localization/gp/log_distance_mean.h"
 #include "active_jammer_localization/gp/two_scale_se_kernel.h"
+#include "dense_kernels.h"
 
 namespace active_jammer_localization
 {
@@ -53,6 +54,8 @@ GpRegressor::GpRegressor(const GpRegressor& o)
   , L_(o.L_)
   , L_inv_(o.L_inv_)
   , alpha_(o.alpha_)
+  , v_(o.v_)
+  , factor_version_(o.factor_version_)
   , lml_(o.lml_)
   , factor_status_(o.factor_status_)
   , data_status_(o.data_status_)
@@ -224,6 +227,8 @@ void GpRegressor::condition()
     L_.resize(0, 0);
     L_inv_.resize(0, 0);
     alpha_.resize(0);
+    v_.resize(0);
+    ++factor_version_;
     lml_ = 0.0;
     factor_status_ = FactorStatus();
     return;
@@ -232,11 +237,12 @@ void GpRegressor::condition()
   A.diagonal() += noiseDiagonal(w_);
   factor_status_ = factorize(A);
   L_ = A.triangularView<Eigen::Lower>();
-  L_inv_ = L_.triangularView<Eigen::Lower>().solve(Eigen::MatrixXd::Identity(n, n));
+  L_inv_ = detail::lowerInverse(L_);
   const Eigen::VectorXd r = (y_.array() - scaling_.offset).matrix() / scaling_.scale - mean_->value(X_, scaling_);
-  const Eigen::VectorXd v = L_.triangularView<Eigen::Lower>().solve(r);
-  alpha_ = L_.transpose().triangularView<Eigen::Upper>().solve(v);
-  lml_ = -0.5 * v.squaredNorm() - L_.diagonal().array().log().sum() - 0.5 * static_cast<double>(n) * kLog2Pi;
+  v_ = L_.triangularView<Eigen::Lower>().solve(r);
+  alpha_ = L_.transpose().triangularView<Eigen::Upper>().solve(v_);
+  lml_ = -0.5 * v_.squaredNorm() - L_.diagonal().array().log().sum() - 0.5 * static_cast<double>(n) * kLog2Pi;
+  ++factor_version_;
 }
 
 void GpRegressor::refactorize()
@@ -299,9 +305,13 @@ void GpRegressor::addPoints(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, 
   L_inv_.bottomLeftCorner(m, n) = lower_left;
   L_inv_.bottomRightCorner(m, m) = L22inv;
   const Eigen::VectorXd r = (y_.array() - scaling_.offset).matrix() / scaling_.scale - mean_->value(X_, scaling_);
-  const Eigen::VectorXd v = L_.triangularView<Eigen::Lower>().solve(r);
-  alpha_ = L_.transpose().triangularView<Eigen::Upper>().solve(v);
-  lml_ = -0.5 * v.squaredNorm() - L_.diagonal().array().log().sum() - 0.5 * static_cast<double>(n + m) * kLog2Pi;
+  // The first n entries of L^-1 r are unchanged; forward-substitute only the new block.
+  Eigen::VectorXd v(n + m);
+  v.head(n) = v_;
+  v.tail(m) = L22.triangularView<Eigen::Lower>().solve(r.tail(m) - B.transpose() * v_);
+  v_ = v;
+  alpha_ = L_.transpose().triangularView<Eigen::Upper>().solve(v_);
+  lml_ = -0.5 * v_.squaredNorm() - L_.diagonal().array().log().sum() - 0.5 * static_cast<double>(n + m) * kLog2Pi;
 }
 
 void GpRegressor::predict(const Eigen::MatrixXd& Xq, Eigen::VectorXd& mean, Eigen::VectorXd& variance,
@@ -324,11 +334,12 @@ void GpRegressor::predict(const Eigen::MatrixXd& Xq, Eigen::VectorXd& mean, Eige
     Eigen::VectorXd var = kernel_->diag(Xc);
     if (n > 0)
     {
-      const Eigen::MatrixXd Ks = kernel_->cross(Xc, X_);  // c x n
-      mu.noalias() += Ks * alpha_;
+      const Eigen::MatrixXd Kt = kernel_->cross(X_, Xc);  // n x c
+      mu.noalias() += Kt.transpose() * alpha_;
       // var = k(x, x) - |L^-1 k(X, x)|^2, as one triangular matrix product for the whole block.
-      const Eigen::MatrixXd V = Ks * L_inv_.transpose().triangularView<Eigen::Upper>();  // c x n
-      var -= V.rowwise().squaredNorm();
+      Eigen::MatrixXd V;
+      detail::multiply(L_inv_, detail::Shape::kLower, Kt, V);
+      var -= V.colwise().squaredNorm().transpose();
     }
     mean.segment(start, c) = (scaling_.offset + s * mu.array()).matrix();
     variance.segment(start, c) = (s2 * var.array().max(0.0)).matrix();
@@ -549,8 +560,12 @@ double GpRegressor::lmlAndGradient(const Eigen::VectorXd& h, Eigen::VectorXd* gr
     return lml;
   }
   // W = alpha alpha^T - A^-1; dLML/dt = 0.5 sum(W .* dA/dt).
-  const Eigen::MatrixXd Linv = L.solve(Eigen::MatrixXd::Identity(n, n));
-  Eigen::MatrixXd W = -(Linv.transpose() * Linv);
+  // A^-1 = L^-T L^-1 (triangular factors: the product skips their zero halves).
+  const Eigen::MatrixXd Linv = detail::lowerInverse(LA.triangularView<Eigen::Lower>());
+  const Eigen::MatrixXd LinvT = Linv.transpose();
+  Eigen::MatrixXd W;
+  detail::multiply(LinvT, detail::Shape::kUpper, Linv, W, true);
+  W *= -1.0;
   W.noalias() += alpha * alpha.transpose();
   const int nk = kernel_->numParams();
   gradient->head(nk) = 0.5 * kernel_->contractGradient(workspace_, W);

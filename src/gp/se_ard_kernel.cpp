@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "dense_kernels.h"
 #include "kernel_utils.h"
 
 namespace active_jammer_localization
@@ -77,6 +78,11 @@ std::vector<std::string> SeArdKernel::paramNames() const
 
 Eigen::MatrixXd SeArdKernel::cross(const Eigen::MatrixXd& X1, const Eigen::MatrixXd& X2) const
 {
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(X1.rows(), X2.rows());
+  if (detail::addSeCross(X1, X2, lengthscales_, variance_, K))
+  {
+    return K;
+  }
   Eigen::MatrixXd R = detail::scaledSqDist(X1, X2, lengthscales_);
   R.array() = variance_ * (-0.5 * R.array()).exp();
   return R;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dense_kernels.h"
 #include "kernel_utils.h"
 
 namespace active_jammer_localization
@@ -89,6 +90,12 @@ std::vector<std::string> TwoScaleSeKernel::paramNames() const
 
 Eigen::MatrixXd TwoScaleSeKernel::cross(const Eigen::MatrixXd& X1, const Eigen::MatrixXd& X2) const
 {
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(X1.rows(), X2.rows());
+  if (detail::addSeCross(X1, X2, long_.lengthscales(), long_.variance(), K) &&
+      detail::addSeCross(X1, X2, short_.lengthscales(), short_.variance(), K))
+  {
+    return K;
+  }
   Eigen::MatrixXd Rl = detail::scaledSqDist(X1, X2, long_.lengthscales());
   const Eigen::MatrixXd Rs = detail::scaledSqDist(X1, X2, short_.lengthscales());
   const double vl = long_.variance(), vs = short_.variance();

@@ -59,7 +59,7 @@ TEST(LogDistanceMean, ValueAndGradient)
 
 TEST(LogDistanceMean, RecoversSourceFromNoiselessDataWithRandomFloor)
 {
-  for (unsigned seed : {1u, 2u, 3u})
+  for (unsigned seed : {1u, 2u, 3u, 4u})
   {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(0.15, 0.85);
@@ -89,6 +89,8 @@ TEST(LogDistanceMean, RecoversSourceFromNoiselessDataWithRandomFloor)
     model.fit(X, y, floorNoiseScale(y, floor_dbm));
     FitParams fp;
     fp.restarts = 6;
+    fp.max_iterations = 500;
+    fp.gradient_tolerance = 1e-7;
     fp.seed = seed;
     HyperparameterFitter(fp).fit(model);
     ASSERT_TRUE(model.theta().has_value());

@@ -2,6 +2,7 @@
 #ifndef ACTIVE_JAMMER_LOCALIZATION_GP_GP_REGRESSOR_H
 #define ACTIVE_JAMMER_LOCALIZATION_GP_GP_REGRESSOR_H
 
+#include <cstdint>
 #include <optional>
 #include <random>
 #include <string>
@@ -139,6 +140,15 @@ public:
   double bestObserved() const;
 
   const FactorStatus& factorStatus() const { return factor_status_; }
+  /** @brief Lower Cholesky factor L of K + noise (n x n). */
+  const Eigen::MatrixXd& choleskyFactor() const { return L_; }
+  /** @brief L^-1 (r - m): the whitened standardised residual; its first entries do not change in addPoints(). */
+  const Eigen::VectorXd& whitenedResidual() const { return v_; }
+  /**
+   * @brief Incremented by every full factorisation (fit, setHyperparameters, refactorize, fallbacks), not by an
+   *        incremental addPoints(): caches of query-set quantities (PosteriorCache) extend themselves while it stays.
+   */
+  std::uint64_t factorVersion() const { return factor_version_; }
   const DataStatus& dataStatus() const { return data_status_; }
 
   /** @brief The physics mean's source estimate (normalised px, py), if the mean is a LogDistanceMean. */
@@ -167,6 +177,8 @@ private:
   Eigen::MatrixXd L_;             //!< lower Cholesky factor of K + D (LLT paths)
   Eigen::MatrixXd L_inv_;         //!< L^-1 (lower), makes the batched variance a triangular matrix product
   Eigen::VectorXd alpha_;         //!< (K + D)^-1 (y_std - m)
+  Eigen::VectorXd v_;             //!< L^-1 (y_std - m)
+  std::uint64_t factor_version_ = 0;
   double lml_ = 0.0;
   FactorStatus factor_status_;
   DataStatus data_status_;

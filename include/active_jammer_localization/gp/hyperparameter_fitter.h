@@ -22,6 +22,12 @@ struct FitParams
   double gradient_tolerance = 1e-5;  //!< projected-gradient tolerance, relative [1e-5]
   int refit_every = 5;         //!< SequentialGp: re-optimise every k-th update, incremental in between [5]
   int min_points = 2;          //!< fewer readings: no optimisation (hyperparameters kept) [2]
+  /**
+   * SequentialGp: a periodic refit replaces the incrementally updated model only if it raises the LML of all
+   * readings (in dBm units, so different scalings compare) by at least this many nats; otherwise the old
+   * hyperparameters and scaling stay and query caches keep extending incrementally. -inf: always adopt. [1.0]
+   */
+  double min_lml_gain = 1.0;
 };
 
 struct FitResult

@@ -25,14 +25,21 @@ public:
   /** @brief Cold fit on the initial readings (replaces any data). */
   FitResult initialize(const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
                        const Eigen::VectorXd& noise_scale = Eigen::VectorXd());
-  /** @brief Add a batch; returns the fit result if this batch triggered a refit (optimized = false otherwise). */
+  /**
+   * @brief Add a batch. Every refit_every-th batch re-optimises a copy on all data (new scaling, warm start +
+   *        warm_restarts) and adopts it if it gains >= min_lml_gain nats over the incrementally updated model.
+   * @return the refit's result (optimized = true) when this batch triggered one, else optimized = false
+   */
   FitResult add(const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
                 const Eigen::VectorXd& noise_scale = Eigen::VectorXd());
 
   const GpRegressor& model() const { return gp_; }
   GpRegressor& mutableModel() { return gp_; }
   int updates() const { return updates_; }
-  int refits() const { return refits_; }
+  int refits() const { return refits_; }                //!< optimisations run (initial one included)
+  int adoptedRefits() const { return adopted_refits_; }  //!< refits whose model replaced the incremental one
+  /** @brief LML of all readings in dBm units: logMarginalLikelihood() - n log(scale). */
+  static double rawLml(const GpRegressor& gp);
 
 private:
   GpRegressor gp_;
@@ -41,6 +48,7 @@ private:
   std::mt19937 rng_;
   int updates_ = 0;
   int refits_ = 0;
+  int adopted_refits_ = 0;
 };
 
 }  // namespace gp
