@@ -298,9 +298,12 @@ ob::PlannerStatus AucbStarPlanner::solve(const ob::PlannerTerminationCondition& 
   if (!res.reached)
   {
     double best = std::numeric_limits<double>::infinity();
+    // Bounded work: measure against at most 64 of the goal states.
+    const std::size_t probe = std::min<std::size_t>(goals.size(), 64);
     for (int k : search_.expanded())
-      for (int g : goals)
+      for (std::size_t q = 0; q < probe; ++q)
       {
+        const int g = goals[q * goals.size() / probe];
         const double d = std::hypot(graph_->centerX(k) - graph_->centerX(g), graph_->centerY(k) - graph_->centerY(g));
         if (d < best)
         {

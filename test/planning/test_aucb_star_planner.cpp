@@ -5,6 +5,7 @@
 #include <random>
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
@@ -357,6 +358,36 @@ TEST_F(AucbStarPlannerTest, RespectsTheTerminationCondition)
   // Without the stop it finishes with the exact optimum.
   pdef->clearSolutionPaths();
   EXPECT_EQ(planner.solve(ob::plannerNonTerminatingCondition()), ob::PlannerStatus::EXACT_SOLUTION);
+}
+
+TEST_F(AucbStarPlannerTest, SeveralGoalStatesGiveTheCheapestOne)
+{
+  std::mt19937 rng(31);
+  const RandomGrid g = ajl_test::makeRandomGrid(rng, 30, 30, 0.25);
+  const ob::SpaceInformationPtr si = makeGridSpaceInformation(g.feasible);
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> start(si->getStateSpace()), s(si->getStateSpace());
+  gridSpaceOf(si)->setIndex(start.get(), 0);
+  pdef->addStartState(start);
+  auto goals = std::make_shared<ob::GoalStates>(si);
+  const int n = static_cast<int>(g.feasible.size());
+  const std::vector<int> targets{n - 1, n / 2, n / 3};
+  for (int k : targets)
+  {
+    gridSpaceOf(si)->setIndex(s.get(), k);
+    goals->addState(s);
+  }
+  pdef->setGoal(goals);
+  auto objective = std::make_shared<AcquisitionCostObjective>(si, g.acquisition, 1.0, 0.7);
+  pdef->setOptimizationObjective(objective);
+  AucbStarPlanner planner(si);
+  planner.setProblemDefinition(pdef);
+  ASSERT_EQ(planner.solve(ob::timedPlannerTerminationCondition(1.0)), ob::PlannerStatus::EXACT_SOLUTION);
+  const std::vector<double> ref = ajl_test::bruteForceDijkstra(g, 0, 1.0, 0.7);
+  double best = std::numeric_limits<double>::infinity();
+  for (int k : targets)
+    best = std::min(best, ref[k]);
+  EXPECT_NEAR(pdef->getSolutionPath()->cost(objective).value(), best, 1e-9 * best);
 }
 
 TEST_F(AucbStarPlannerTest, RejectsNonGridSpace)

@@ -59,6 +59,7 @@ public:
   ~AucbStarPlanner() override;
 
   void setup() override;
+  using ompl::base::Planner::solve;  // keep solve(double seconds) visible next to the override
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   void clear() override;
   void getPlannerData(ompl::base::PlannerData& data) const override;
