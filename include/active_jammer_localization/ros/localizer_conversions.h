@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef ACTIVE_JAMMER_LOCALIZATION_ROS_LOCALIZER_CONVERSIONS_H
+#define ACTIVE_JAMMER_LOCALIZATION_ROS_LOCALIZER_CONVERSIONS_H
+
+#include <active_jammer_localization/FloatGrid.h>
+#include <active_jammer_localization/GridScale.h>
+#include <active_jammer_localization/JammerEstimate.h>
+#include <geometry_msgs/Point.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Path.h>
+#include <ros/node_handle.h>
+#include <ros/time.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "active_jammer_localization/localization/jammer_localizer.h"
+#include "active_jammer_localization/localization/localizer_params.h"
+#include "active_jammer_localization/world/world_model.h"
+
+namespace active_jammer_localization
+{
+/**
+ * @brief Fill LocalizerParams from a private handle: `profile` (best|paper) first, then every key given overrides
+ *        the profile's value (initial_readings, readings_per_iteration, noise_variance, acquisition, kappa, strategy,
+ *        budget_steps, lambda_len, lambda_info, connectivity, mean, floor_noise, floor_band_db, floor_noise_factor,
+ *        restarts, warm_restarts, refit_every, refit_growth, refit_cold, max_fit_iterations, exploit,
+ *        exploit_radius, region_beta, stop_window, stop_radius, stop_region, seed).
+ * @param[out] error why it failed (unknown profile/mean, or validate()'s message)
+ * @return false on invalid values
+ */
+bool loadLocalizerParams(const ros::NodeHandle& pnh, localization::LocalizerParams& params, std::string& error);
+
+/** @brief Grid metadata of the world (width nx, height ny, resolution, origin = lower-left corner at height z). */
+nav_msgs::MapMetaData toMapMetaData(const world::WorldModel& world, const ros::Time& stamp, double z = 0.0);
+
+/**
+ * @brief An F-indexed vector as a full-grid FloatGrid (NaN outside F).
+ * @throw std::invalid_argument when values.size() != |F|
+ */
+FloatGrid toFloatGrid(const world::WorldModel& world, const Eigen::VectorXd& values, const std::string& layer,
+                      const std::string& unit, const std::string& frame_id, const ros::Time& stamp);
+
+/**
+ * @brief The F-indexed values of a FloatGrid whose geometry matches the world's.
+ * @param[out] error why not (size, resolution or origin mismatch, non-finite value on an F cell)
+ * @return false (values untouched) on a mismatch
+ */
+bool fromFloatGrid(const world::WorldModel& world, const FloatGrid& grid, Eigen::VectorXd& values,
+                   std::string& error);
+
+/**
+ * @brief An F-indexed vector as a display grid: occupancy 0..100 linear between the vector's min and max over F
+ *        (all 0 when constant), -1 outside F. The scale message says which values 0 and 100 stand for.
+ * @param[in] z height of the grid plane [m] (keeps stacked layers apart in rviz)
+ * @throw std::invalid_argument when values.size() != |F|
+ */
+nav_msgs::OccupancyGrid toDisplayGrid(const world::WorldModel& world, const Eigen::VectorXd& values,
+                                      const std::string& layer, const std::string& unit, const std::string& frame_id,
+                                      const ros::Time& stamp, double z, GridScale& scale);
+
+/** @brief Map-frame point of a cell centre at height z [m]. */
+geometry_msgs::Point cellCenter(const world::GridGeometry& geometry, const world::Cell& cell, double z = 0.0);
+
+/** @brief Cells as a nav_msgs/Path of cell centres (orientation along the direction of travel). */
+nav_msgs::Path toPath(const world::GridGeometry& geometry, const std::vector<world::Cell>& cells,
+                      const std::string& frame_id, const ros::Time& stamp);
+
+/** @brief The localizer's estimates as a JammerEstimate message. */
+JammerEstimate toEstimateMsg(const localization::Estimates& estimates, double boe_rss_dbm, long readings, int update,
+                             const std::string& frame_id, const ros::Time& stamp);
+
+/** @brief One accepted reading in the map frame, kept for markers and the save file. */
+struct MapReading
+{
+  double x = 0.0;        //!< map frame [m]
+  double y = 0.0;        //!< map frame [m]
+  double rss_dbm = 0.0;  //!< [dBm]
+};
+
+/** @brief How estimateMarkers() draws. */
+struct EstimateMarkerParams
+{
+  double reading_size = 1.2;   //!< sphere diameter of a reading [m]
+  double estimate_size = 3.0;  //!< sphere diameter of an estimate [m]
+  double z = 1.5;              //!< height of readings and estimates [m]
+  float region_alpha = 0.35f;  //!< opacity of the credible-region cells
+};
+
+/**
+ * @brief Markers: the SME (red), BOE (orange) and theta (magenta) estimates with text labels, the credible region
+ *        (CUBE_LIST of its cells) and the readings (SPHERE_LIST coloured blue -> red by value). Starts with a
+ *        DELETEALL so that each publication replaces the previous one.
+ */
+visualization_msgs::MarkerArray estimateMarkers(const world::WorldModel& world,
+                                                const localization::Estimates& estimates,
+                                                const std::vector<MapReading>& readings, const std::string& frame_id,
+                                                const ros::Time& stamp,
+                                                const EstimateMarkerParams& params = EstimateMarkerParams());
+
+}  // namespace active_jammer_localization
+
+#endif  // ACTIVE_JAMMER_LOCALIZATION_ROS_LOCALIZER_CONVERSIONS_H

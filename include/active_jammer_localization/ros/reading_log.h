@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef ACTIVE_JAMMER_LOCALIZATION_ROS_READING_LOG_H
+#define ACTIVE_JAMMER_LOCALIZATION_ROS_READING_LOG_H
+
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "active_jammer_localization/localization/jammer_localizer.h"
+
+namespace active_jammer_localization
+{
+/** @brief One entry of a reading log: an accepted reading, a model update, or a reset. */
+struct LogEvent
+{
+  enum class Type
+  {
+    kReading,  //!< "R,time_s,x,y,rss_dbm,variance" (map frame, metres, dBm, dB^2; variance nan = nominal)
+    kUpdate,   //!< "U": the queued readings were ingested (JammerLocalizer::update() + plan())
+    kReset     //!< "X": the model was reset; earlier events no longer count
+  };
+  Type type = Type::kReading;
+  localization::Reading reading;  //!< kReading only
+};
+
+/** @brief A parsed log or save file: its events and the `# state <key> <value>` lines of a save file. */
+struct LogContents
+{
+  std::vector<LogEvent> events;
+  std::map<std::string, std::string> state;
+};
+
+/**
+ * @brief Append-only reading log of gp_mapper (format `ajl-reading-log/1`, CSV, one event per line, doubles
+ *        written with 17 significant digits so a replay reproduces the model bit for bit).
+ *
+ * Every line is flushed when written, so a crash loses nothing that was accepted. The same format (plus
+ * `# state` lines) is the ~save file; replaying either with its update marks rebuilds the same model.
+ */
+class ReadingLog
+{
+public:
+  ReadingLog() = default;
+  ~ReadingLog();
+  ReadingLog(const ReadingLog&) = delete;
+  ReadingLog& operator=(const ReadingLog&) = delete;
+
+  /**
+   * @brief Open (append) the log file, creating it and its directory when missing; writes the header to a new file.
+   * @throw std::runtime_error naming the path when it cannot be opened
+   */
+  void open(const std::string& path);
+  bool isOpen() const { return file_ != nullptr; }
+  const std::string& path() const { return path_; }
+  void close();
+
+  /** @brief Append one event and flush. No-op when not open. */
+  void append(const LogEvent& event);
+
+  /** @brief One event as its log line (no newline). */
+  static std::string format(const LogEvent& event);
+  /**
+   * @brief Read a log or save file.
+   * @throw std::runtime_error naming the file and line on a missing file or a malformed line
+   */
+  static LogContents read(const std::string& path);
+  /**
+   * @brief Write a save file: the header, `# state <key> <value>` lines, then the events.
+   * @throw std::runtime_error naming the path when it cannot be written
+   */
+  static void write(const std::string& path, const std::vector<LogEvent>& events,
+                    const std::map<std::string, std::string>& state);
+  /** @brief The events after the last reset (what a model built from the log contains). */
+  static std::vector<LogEvent> sinceLastReset(const std::vector<LogEvent>& events);
+
+private:
+  std::FILE* file_ = nullptr;
+  std::string path_;
+};
+
+}  // namespace active_jammer_localization
+
+#endif  // ACTIVE_JAMMER_LOCALIZATION_ROS_READING_LOG_H

@@ -1,0 +1,34 @@
+<?xml version="1.0"?>
+<!-- The whole localizer for a robot: map_publisher (obstacle grid `map`, building markers) + gp_mapper +
+     aucb_planner (launch/localizer.launch), optionally as one process (single_process:=true). -->
+<launch>
+  <arg name="scenario" default="$(find active_jammer_localization)/maps/tiny_canyon"/>
+  <arg name="readings_topic" default="rss"/>
+  <arg name="robot_frame" default="base_link"/>
+  <arg name="profile" default="best"/>
+  <arg name="strategy" default="aucb"/>
+  <arg name="replan" default="arrival"/>
+  <arg name="min_batch" default="1"/>
+  <arg name="reading_log" default=""/>
+  <arg name="resume_from" default=""/>
+  <arg name="single_process" default="false"/>
+
+  <node pkg="active_jammer_localization" type="map_publisher" name="map_publisher" output="screen"
+        clear_params="true" required="true">
+    <rosparam command="load" file="$(find active_jammer_localization)/config/map_publisher.yaml"/>
+    <param name="scenario" value="$(arg scenario)"/>
+  </node>
+
+  <include file="$(find active_jammer_localization)/launch/localizer.launch">
+    <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="readings_topic" value="$(arg readings_topic)"/>
+    <arg name="robot_frame" value="$(arg robot_frame)"/>
+    <arg name="profile" value="$(arg profile)"/>
+    <arg name="strategy" value="$(arg strategy)"/>
+    <arg name="replan" value="$(arg replan)"/>
+    <arg name="min_batch" value="$(arg min_batch)"/>
+    <arg name="reading_log" value="$(arg reading_log)"/>
+    <arg name="resume_from" value="$(arg resume_from)"/>
+    <arg name="single_process" value="$(arg single_process)"/>
+  </include>
+</launch>

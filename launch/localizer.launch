@@ -1,0 +1,64 @@
+<?xml version="1.0"?>
+<!-- The localisation nodes alone, for a real robot: gp_mapper (GP, maps, estimates) and aucb_planner (A-UCB*).
+     Feed RssReading messages on `readings_topic`, provide tf2 map_frame -> robot_frame, consume
+     /aucb_planner/waypoints (or /aucb_planner/plan, or the service /aucb_planner/next_waypoints).
+     single_process:=true runs both in one executable (jammer_localizer) without serialising the grids; its topics
+     are then /jammer_localizer/gp_mapper/* and /jammer_localizer/aucb_planner/*. -->
+<launch>
+  <arg name="scenario" default="$(find active_jammer_localization)/maps/tiny_canyon"
+       doc="scenario directory or scenario.yaml (grid, buildings)"/>
+  <arg name="readings_topic" default="rss" doc="RssReading input topic"/>
+  <arg name="map_frame" default="" doc="map frame; empty = the scenario's frame_id"/>
+  <arg name="robot_frame" default="base_link" doc="robot frame for the planner's start pose"/>
+  <arg name="profile" default="best" doc="localizer profile: best | paper"/>
+  <arg name="strategy" default="aucb" doc="planner: aucb | aucb_inf | rm | ris"/>
+  <arg name="replan" default="arrival" doc="arrival | every_map"/>
+  <arg name="min_batch" default="1" doc="readings per model update"/>
+  <arg name="reading_log" default="" doc="append-only reading log; empty = ~/.ros/active_jammer_localization/"/>
+  <arg name="resume_from" default="" doc="reading log or save file to resume from; empty = start empty"/>
+  <arg name="single_process" default="false" doc="both nodes in one process (slow robot computers)"/>
+  <arg name="output" default="screen"/>
+
+  <group unless="$(arg single_process)">
+    <node pkg="active_jammer_localization" type="gp_mapper" name="gp_mapper" output="$(arg output)"
+          clear_params="true" required="true">
+      <rosparam command="load" file="$(find active_jammer_localization)/config/gp_mapper.yaml"/>
+      <param name="scenario" value="$(arg scenario)"/>
+      <param name="frame_id" value="$(arg map_frame)"/>
+      <param name="profile" value="$(arg profile)"/>
+      <param name="min_batch" value="$(arg min_batch)"/>
+      <param name="reading_log" value="$(arg reading_log)"/>
+      <param name="resume_from" value="$(arg resume_from)"/>
+      <remap from="readings" to="$(arg readings_topic)"/>
+    </node>
+
+    <node pkg="active_jammer_localization" type="aucb_planner" name="aucb_planner" output="$(arg output)"
+          clear_params="true" required="true">
+      <rosparam command="load" file="$(find active_jammer_localization)/config/aucb_planner.yaml"/>
+      <param name="scenario" value="$(arg scenario)"/>
+      <param name="frame_id" value="$(arg map_frame)"/>
+      <param name="robot_frame" value="$(arg robot_frame)"/>
+      <param name="strategy" value="$(arg strategy)"/>
+      <param name="replan" value="$(arg replan)"/>
+      <remap from="acquisition" to="gp_mapper/acquisition_raw"/>
+    </node>
+  </group>
+
+  <node if="$(arg single_process)" pkg="active_jammer_localization" type="jammer_localizer" name="jammer_localizer"
+        output="$(arg output)" clear_params="true" required="true">
+    <rosparam command="load" ns="gp_mapper" file="$(find active_jammer_localization)/config/gp_mapper.yaml"/>
+    <rosparam command="load" ns="aucb_planner" file="$(find active_jammer_localization)/config/aucb_planner.yaml"/>
+    <param name="gp_mapper/scenario" value="$(arg scenario)"/>
+    <param name="gp_mapper/frame_id" value="$(arg map_frame)"/>
+    <param name="gp_mapper/profile" value="$(arg profile)"/>
+    <param name="gp_mapper/min_batch" value="$(arg min_batch)"/>
+    <param name="gp_mapper/reading_log" value="$(arg reading_log)"/>
+    <param name="gp_mapper/resume_from" value="$(arg resume_from)"/>
+    <param name="aucb_planner/scenario" value="$(arg scenario)"/>
+    <param name="aucb_planner/frame_id" value="$(arg map_frame)"/>
+    <param name="aucb_planner/robot_frame" value="$(arg robot_frame)"/>
+    <param name="aucb_planner/strategy" value="$(arg strategy)"/>
+    <param name="aucb_planner/replan" value="$(arg replan)"/>
+    <remap from="readings" to="$(arg readings_topic)"/>
+  </node>
+</launch>
