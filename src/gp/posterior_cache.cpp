@@ -48,7 +48,9 @@ void PosteriorCache::full(const GpRegressor& gp)
   const Eigen::Index n = gp.size(), m = query_.rows();
   prior_var_ = gp.kernel().diag(query_);
   prior_mean_ = gp.meanFunction().value(query_, gp.scaling());
-  V_.resize(n, m);
+  W_.resize(m, std::max<Eigen::Index>(2 * n, 16));
+  explained_ = Eigen::VectorXd::Zero(m);
+  mu_ = Eigen::VectorXd::Zero(m);
   if (n > 0)
   {
     const Eigen::MatrixXd Linv = detail::lowerInverse(gp.choleskyFactor());
@@ -57,14 +59,11 @@ void PosteriorCache::full(const GpRegressor& gp)
     {
       const Eigen::Index c = std::min(kChunk, m - start);
       const Eigen::MatrixXd K = gp.kernel().cross(gp.X(), query_.middleRows(start, c));  // n x c
-      detail::multiply(Linv, detail::Shape::kLower, K, Vc);
-      V_.middleCols(start, c) = Vc;
+      detail::multiply(Linv, detail::Shape::kLower, K, Vc);                             // L^-1 K(X, Q)
+      W_.block(start, 0, c, n) = Vc.transpose();
+      explained_.segment(start, c) = Vc.colwise().squaredNorm().transpose();
+      mu_.segment(start, c).noalias() = Vc.transpose() * gp.whitenedResidual();
     }
-  }
-  explained_ = V_.colwise().squaredNorm().transpose();
-  if (n == 0)
-  {
-    explained_ = Eigen::VectorXd::Zero(m);
   }
   version_ = gp.factorVersion();
   rows_ = n;
@@ -72,35 +71,30 @@ void PosteriorCache::full(const GpRegressor& gp)
 
 void PosteriorCache::extend(const GpRegressor& gp, Eigen::Index n_old)
 {
-  const Eigen::Index n = gp.size(), b = n - n_old, m = query_.rows();
+  const Eigen::Index n = gp.size(), b = n - n_old;
   const Eigen::MatrixXd& L = gp.choleskyFactor();
   const Eigen::MatrixXd L21 = L.block(n_old, 0, b, n_old);
   const Eigen::MatrixXd L22 = L.block(n_old, n_old, b, b);
-  Eigen::MatrixXd Vn(b, m);
-  for (Eigen::Index start = 0; start < m; start += kChunk)
+  if (n > W_.cols())
   {
-    const Eigen::Index c = std::min(kChunk, m - start);
-    // New rows: L22^-1 (K(X_new, Q) - L21 V_old).
-    Eigen::MatrixXd K = gp.kernel().cross(gp.X().bottomRows(b), query_.middleRows(start, c));  // b x c
-    K.noalias() -= L21 * V_.middleCols(start, c);
-    L22.triangularView<Eigen::Lower>().solveInPlace(K);
-    Vn.middleCols(start, c) = K;
+    W_.conservativeResize(Eigen::NoChange, 2 * n);  // amortised growth
   }
-  V_.conservativeResize(n, Eigen::NoChange);
-  V_.bottomRows(b) = Vn;
-  explained_ += Vn.colwise().squaredNorm().transpose();
+  // New columns: (K(Q, X_new) - W_old L21^T) L22^-T.
+  Eigen::MatrixXd Kn = gp.kernel().cross(query_, gp.X().bottomRows(b));  // |Q| x b
+  Kn.noalias() -= W_.leftCols(n_old) * L21.transpose();
+  const Eigen::MatrixXd L22t = L22.transpose();
+  L22t.triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(Kn);  // Kn <- Kn L22^-T
+  W_.middleCols(n_old, b) = Kn;
+  explained_ += Kn.rowwise().squaredNorm();
+  // The first n_old entries of v = L^-1 r are unchanged by addPoints().
+  mu_.noalias() += Kn * gp.whitenedResidual().tail(b);
   rows_ = n;
 }
 
 void PosteriorCache::finish(const GpRegressor& gp)
 {
   const double s = gp.scaling().scale;
-  Eigen::VectorXd mu = prior_mean_;
-  if (rows_ > 0)
-  {
-    mu.noalias() += V_.transpose() * gp.whitenedResidual();
-  }
-  mean_ = (gp.scaling().offset + s * mu.array()).matrix();
+  mean_ = (gp.scaling().offset + s * (prior_mean_ + mu_).array()).matrix();
   variance_ = (s * s * (prior_var_ - explained_).array().max(0.0)).matrix();
 }
 

@@ -100,6 +100,16 @@ Eigen::MatrixXd SeArdKernel::gramFromSqDiff(const std::vector<Eigen::MatrixXd>& 
   return K;
 }
 
+Eigen::MatrixXd SeArdKernel::gramFromRows(const KernelWorkspace& ws) const
+{
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(ws.X.rows(), ws.X.rows());
+  if (detail::addSeCross(ws.X, ws.X, lengthscales_, variance_, K))  // exactly symmetric: (a-b)^2 = (b-a)^2
+  {
+    return K;
+  }
+  return gramFromSqDiff(ws.sq_diff);
+}
+
 Eigen::VectorXd SeArdKernel::contractTerm(const std::vector<Eigen::MatrixXd>& sq_diff, const Eigen::MatrixXd& K,
                                           const Eigen::MatrixXd& W) const
 {
@@ -116,7 +126,7 @@ Eigen::VectorXd SeArdKernel::contractTerm(const std::vector<Eigen::MatrixXd>& sq
 
 Eigen::MatrixXd SeArdKernel::gram(KernelWorkspace& ws) const
 {
-  ws.terms.assign(1, gramFromSqDiff(ws.sq_diff));
+  ws.terms.assign(1, gramFromRows(ws));
   return ws.terms[0];
 }
 

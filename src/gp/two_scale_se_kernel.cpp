@@ -111,8 +111,8 @@ Eigen::VectorXd TwoScaleSeKernel::diag(const Eigen::MatrixXd& X) const
 Eigen::MatrixXd TwoScaleSeKernel::gram(KernelWorkspace& ws) const
 {
   ws.terms.resize(2);
-  ws.terms[0] = long_.gramFromSqDiff(ws.sq_diff);
-  ws.terms[1] = short_.gramFromSqDiff(ws.sq_diff);
+  ws.terms[0] = long_.gramFromRows(ws);
+  ws.terms[1] = short_.gramFromRows(ws);
   return ws.terms[0] + ws.terms[1];
 }
 

@@ -15,8 +15,9 @@ namespace gp
 /**
  * @brief Posterior mean and variance over a fixed query set (all of F) kept up to date as the GP grows.
  *
- * Stores V = L^-1 K(X, Q) (n x |Q| doubles: 200 x 30k = 48 MB). After GpRegressor::addPoints() (same
- * factorVersion(), more rows) only the new rows of V are computed, O(|Q| n b) for b new readings, instead of
+ * Stores W = K(Q, X) L^-T (|Q| x n doubles: 30k x 200 = 48 MB, with spare columns). After
+ * GpRegressor::addPoints() (same factorVersion(), more rows) only the new columns of W and the mean/variance
+ * increments are computed, O(|Q| n b) for b new readings, instead of
  * the O(|Q| n^2) full predict; after any full factorisation (refit, new hyperparameters) everything is
  * recomputed. The results equal GpRegressor::predict() to rounding.
  */
@@ -41,10 +42,11 @@ private:
   void finish(const GpRegressor& gp);
 
   Eigen::MatrixXd query_;
-  Eigen::MatrixXd V_;          //!< n x |Q|
+  Eigen::MatrixXd W_;          //!< |Q| x capacity; the first rows_ columns are K(Q, X) L^-T
   Eigen::VectorXd prior_var_;  //!< k(q, q), standardised units
   Eigen::VectorXd prior_mean_; //!< m(q), standardised units
-  Eigen::VectorXd explained_;  //!< column squared norms of V
+  Eigen::VectorXd explained_;  //!< row squared norms of W
+  Eigen::VectorXd mu_;         //!< standardised posterior mean minus prior mean: W v
   Eigen::VectorXd mean_, variance_;
   std::uint64_t version_ = 0;
   Eigen::Index rows_ = -1;

@@ -59,6 +59,8 @@ public:
 
   /** @brief Building blocks for sums of kernels: Gram matrix from squared differences, and its contraction. */
   Eigen::MatrixXd gramFromSqDiff(const std::vector<Eigen::MatrixXd>& sq_diff) const;
+  /** @brief Same Gram matrix from the workspace rows (vectorised path when available). */
+  Eigen::MatrixXd gramFromRows(const KernelWorkspace& ws) const;
   Eigen::VectorXd contractTerm(const std::vector<Eigen::MatrixXd>& sq_diff, const Eigen::MatrixXd& K,
                                const Eigen::MatrixXd& W) const;
 
