@@ -19,7 +19,7 @@ MeasurementParams MeasurementParams::fromScenario(const world::MeasurementSpec& 
 }
 
 MeasurementSimulator::MeasurementSimulator(FieldMapConstPtr field, const MeasurementParams& params,
-                                           std::uint64_t seed)
+                                           std::uint32_t seed)
   : field_(std::move(field)), params_(params), rng_(seed)
 {
   if (!field_ || field_->empty())
@@ -36,7 +36,7 @@ double MeasurementSimulator::expected(const world::Cell& c) const
   return params_.floor_dbm ? std::max(f, *params_.floor_dbm) : f;
 }
 
-Reading MeasurementSimulator::make(double x, double y, const world::Cell& c, std::mt19937_64& rng) const
+Reading MeasurementSimulator::make(double x, double y, const world::Cell& c, std::mt19937& rng) const
 {
   Reading r;
   r.x = x;
@@ -62,14 +62,14 @@ Reading MeasurementSimulator::readAt(double x, double y)
   return readAt(x, y, rng_);
 }
 
-Reading MeasurementSimulator::readCell(const world::Cell& c, std::mt19937_64& rng) const
+Reading MeasurementSimulator::readCell(const world::Cell& c, std::mt19937& rng) const
 {
   const world::GridGeometry& g = field_->geometry();
   field_->rss(c);  // validate before touching the generator
   return make(g.contains(c) ? g.centerX(c.i) : 0.0, g.contains(c) ? g.centerY(c.j) : 0.0, c, rng);
 }
 
-Reading MeasurementSimulator::readAt(double x, double y, std::mt19937_64& rng) const
+Reading MeasurementSimulator::readAt(double x, double y, std::mt19937& rng) const
 {
   field_->rssAt(x, y);  // validate (off-map, non-finite, obstacle) before touching the generator
   return make(x, y, field_->geometry().cellAt(x, y), rng);

@@ -88,7 +88,7 @@ bool FieldSimulatorNode::initialize()
     field::MeasurementParams mp = field::MeasurementParams::fromScenario(s.measurement);
     if (noise_variance_ >= 0.0)
       mp.noise_variance = noise_variance_;
-    sim_ = std::make_unique<field::MeasurementSimulator>(f, mp, static_cast<std::uint64_t>(seed_));
+    sim_ = std::make_unique<field::MeasurementSimulator>(f, mp, static_cast<std::uint32_t>(seed_));
     receiver_z_ = world_.groundZ() + s.measurement.receiver_height;
   }
   catch (const std::exception& e)

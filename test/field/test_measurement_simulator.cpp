@@ -76,7 +76,7 @@ TEST(MeasurementSimulator, SameSeedSameReadings)
   for (double y : first)
     EXPECT_EQ(y, a.readAt(-3.0, 11.0).rss_dbm);
   // The external-generator overload draws the same sequence from an equally seeded generator.
-  std::mt19937_64 rng(7);
+  std::mt19937 rng(7);
   for (double y : first)
     EXPECT_EQ(y, a.readAt(-3.0, 11.0, rng).rss_dbm);
 }

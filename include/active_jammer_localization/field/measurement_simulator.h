@@ -40,7 +40,7 @@ struct Reading
 /**
  * @brief Noisy RSS readings from a FieldMap, reproducible from a seed.
  *
- * The simulator owns an std::mt19937_64 seeded in the constructor (or reseed()); the const overloads taking an
+ * The simulator owns an std::mt19937 seeded in the constructor (or reseed()); the const overloads taking an
  * external generator let callers share one generator per trial. Off-map or inside-obstacle requests throw.
  */
 class MeasurementSimulator
@@ -52,10 +52,10 @@ public:
    * @param[in] seed seed of the internal generator
    * @throw std::invalid_argument when field is null or empty, or noise_variance is negative or not finite
    */
-  MeasurementSimulator(FieldMapConstPtr field, const MeasurementParams& params, std::uint64_t seed);
+  MeasurementSimulator(FieldMapConstPtr field, const MeasurementParams& params, std::uint32_t seed);
 
   /** @brief Restart the internal generator: the same seed gives the same reading sequence. */
-  void reseed(std::uint64_t seed) { rng_.seed(seed); }
+  void reseed(std::uint32_t seed) { rng_.seed(seed); }
 
   /**
    * @brief Noise-free reading max(f(c), floor) at a free cell [dBm].
@@ -69,19 +69,19 @@ public:
   Reading readAt(double x, double y);
 
   /** @brief Same as readCell() with an external generator. @throw as expected() */
-  Reading readCell(const world::Cell& c, std::mt19937_64& rng) const;
+  Reading readCell(const world::Cell& c, std::mt19937& rng) const;
   /** @brief Same as readAt() with an external generator. @throw as expected() */
-  Reading readAt(double x, double y, std::mt19937_64& rng) const;
+  Reading readAt(double x, double y, std::mt19937& rng) const;
 
   const MeasurementParams& params() const { return params_; }
   const FieldMap& field() const { return *field_; }
 
 private:
-  Reading make(double x, double y, const world::Cell& c, std::mt19937_64& rng) const;
+  Reading make(double x, double y, const world::Cell& c, std::mt19937& rng) const;
 
   FieldMapConstPtr field_;
   MeasurementParams params_;
-  std::mt19937_64 rng_;
+  std::mt19937 rng_;
 };
 
 }  // namespace field
