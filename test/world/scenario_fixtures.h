@@ -127,6 +127,36 @@ inline void writeHeightsScenario(const std::string& dir, const world::GridGeomet
   writeText(dir + "/scenario.yaml", scenarioYaml(g, "heights: heights.csv\n" + extra));
 }
 
+/**
+ * OpenStreetMap XML around lat 0, lon 0 (1e-4 deg ~ 11.1 m): way 1, a 4-level block at ~2..11 m; relation 10,
+ * a 20 m ring at ~22..56 m with an inner courtyard at ~33..44 m.
+ */
+inline std::string osmTwoBuildings()
+{
+  return R"(<?xml version="1.0" encoding="UTF-8"?>
+<osm version="0.6" generator="test">
+  <node id="1" lat="0.00002" lon="0.00002" version="1"/>
+  <node id="2" lat="0.00002" lon="0.00010" version="1"/>
+  <node id="3" lat="0.00010" lon="0.00010" version="1"/>
+  <node id="4" lat="0.00010" lon="0.00002" version="1"/>
+  <node id="11" lat="0.00020" lon="0.00020" version="1"/>
+  <node id="12" lat="0.00020" lon="0.00050" version="1"/>
+  <node id="13" lat="0.00050" lon="0.00050" version="1"/>
+  <node id="14" lat="0.00050" lon="0.00020" version="1"/>
+  <node id="21" lat="0.00030" lon="0.00030" version="1"/>
+  <node id="22" lat="0.00030" lon="0.00040" version="1"/>
+  <node id="23" lat="0.00040" lon="0.00040" version="1"/>
+  <node id="24" lat="0.00040" lon="0.00030" version="1"/>
+  <way id="1" version="1"><nd ref="1"/><nd ref="2"/><nd ref="3"/><nd ref="4"/><nd ref="1"/>
+    <tag k="building" v="yes"/><tag k="building:levels" v="4"/></way>
+  <way id="2" version="1"><nd ref="11"/><nd ref="12"/><nd ref="13"/><nd ref="14"/><nd ref="11"/></way>
+  <way id="3" version="1"><nd ref="21"/><nd ref="22"/><nd ref="23"/><nd ref="24"/><nd ref="21"/></way>
+  <relation id="10" version="1"><member type="way" ref="2" role="outer"/><member type="way" ref="3" role="inner"/>
+    <tag k="type" v="multipolygon"/><tag k="building" v="yes"/><tag k="height" v="20 m"/></relation>
+</osm>
+)";
+}
+
 inline world::GridGeometry grid(int nx, int ny, double res = 2.0, double ox = 0.0, double oy = 0.0)
 {
   world::GridGeometry g;

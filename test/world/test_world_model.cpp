@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "active_jammer_localization/world/building_model.h"
 #include "active_jammer_localization/world/world_model.h"
 #include "scenario_fixtures.h"
 
@@ -206,6 +207,23 @@ TEST(WorldModel, MeshOutsideTheGridLoadsWithAWarning)
   EXPECT_EQ(w.feasibleSet().size(), 25u);
   ASSERT_EQ(w.warnings().size(), 1u);
   EXPECT_NE(w.warnings()[0].find("no roof"), std::string::npos);
+}
+
+TEST(WorldModel, OsmScenarioExtrudesFootprintsAndExcludesCourtyard)
+{
+  if (!world::osmSupported())
+    GTEST_SKIP() << "built without libosmium";
+  TempDir d;
+  ajl_test::writeText(d.file("b.osm"), ajl_test::osmTwoBuildings());
+  ajl_test::writeText(d.file("scenario.yaml"),
+                      ajl_test::scenarioYaml(ajl_test::grid(30, 30), "buildings: b.osm\ngeo_origin: [0.0, 0.0]\n"));
+  const world::WorldModel w = world::WorldModel::load(d.path());
+  EXPECT_TRUE(w.isObstacle({3, 3}));     // (7, 7) m: the 4-level block
+  EXPECT_FLOAT_EQ(w.heights()[w.geometry().linear({3, 3})], 12.0f);
+  EXPECT_TRUE(w.isObstacle({13, 13}));   // (27, 27) m: the ring
+  EXPECT_FALSE(w.isObstacle({19, 19}));  // (39, 39) m: the courtyard ...
+  EXPECT_FALSE(w.feasibleSet().contains({19, 19}));  // ... is not reachable
+  EXPECT_TRUE(w.feasibleSet().contains({8, 8}));
 }
 
 TEST(WorldModel, BinaryOctomapScenarioLoads)
