@@ -586,7 +586,8 @@ def main(argv):
               f"{'off' if args.no_diffraction else 'on'}, refraction {'on' if args.refraction else 'off'}, "
               f"seed {args.seed}, jammer {args.jammer_height} m above ground, "
               f"{'ground-following mesh' if use_mesh else 'planar'} surface; spikes > {args.spike_db} dB "
-              f"filtered ({n_spikes}), {n_holes} Monte-Carlo holes filled, unreached and weaker cells at the floor; made by scripts/make_scenario.py"
+              f"filtered ({n_spikes}), {n_holes} Monte-Carlo holes filled, unreached and weaker cells at the floor; "
+              f"made by scripts/make_scenario.py"
               + (f"; {args.source}" if args.source else ""))
     write_yaml(os.path.join(args.out, "scenario.yaml"), args, grid, jam, source.replace('"', "'"))
     near = summary.get("0-50 m")
