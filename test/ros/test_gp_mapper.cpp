@@ -1,0 +1,360 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// rostest: gp_mapper + aucb_planner interfaces on maps/tiny_canyon with a fixed robot pose (test_gp_mapper.test).
+#include <active_jammer_localization/FloatGrid.h>
+#include <active_jammer_localization/GridScale.h>
+#include <active_jammer_localization/JammerEstimate.h>
+#include <active_jammer_localization/MapperStatus.h>
+#include <active_jammer_localization/NextWaypoints.h>
+#include <active_jammer_localization/RssReading.h>
+#include <active_jammer_localization/Save.h>
+#include <gtest/gtest.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <ros/ros.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "active_jammer_localization/field/field_map.h"
+#include "active_jammer_localization/field/measurement_simulator.h"
+#include "active_jammer_localization/world/world_model.h"
+
+namespace ajl = active_jammer_localization;
+
+namespace
+{
+/** Keeps the latest message of a topic (the test spins asynchronously). */
+template <typename Msg>
+class Latest
+{
+public:
+  explicit Latest(const std::string& topic)
+  {
+    ros::NodeHandle nh;
+    sub_ = nh.subscribe<Msg>(topic, 10, [this](const typename Msg::ConstPtr& m) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      msg_ = m;
+      ++count_;
+    });
+  }
+  typename Msg::ConstPtr get() const
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return msg_;
+  }
+  long count() const
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return count_;
+  }
+
+private:
+  mutable std::mutex mutex_;
+  typename Msg::ConstPtr msg_;
+  long count_ = 0;
+  ros::Subscriber sub_;
+};
+
+bool waitUntil(const std::function<bool()>& done, double timeout_s)
+{
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
+  while (ros::ok() && ros::WallTime::now() < end)
+  {
+    if (done())
+      return true;
+    ros::WallDuration(0.02).sleep();
+  }
+  return done();
+}
+
+ajl::RssReading reading(double x, double y, double rss, const std::string& frame = "map", double variance = 2.5)
+{
+  ajl::RssReading r;
+  r.header.frame_id = frame;
+  r.header.stamp = ros::Time::now();
+  r.position.x = x;
+  r.position.y = y;
+  r.position.z = 1.5;
+  r.rss_dbm = rss;
+  r.variance = variance;
+  return r;
+}
+
+/** The shared state of the test cases, built once. */
+struct Fixture
+{
+  Fixture()
+    : status("gp_mapper/status"), markers("gp_mapper/markers"), raw("gp_mapper/acquisition_raw")
+  {
+    ros::NodeHandle pnh("~");
+    pnh.getParam("scenario", scenario);
+    pnh.getParam("save_path", save_path);
+    world = ajl::world::WorldModel::load(scenario);
+    auto field = std::make_shared<ajl::field::FieldMap>(ajl::field::FieldMap::fromWorld(world));
+    sim = std::make_unique<ajl::field::MeasurementSimulator>(
+        field, ajl::field::MeasurementParams::fromScenario(world.scenario().measurement), 7);
+    broadcastStaticFrames();
+    ros::NodeHandle nh;
+    pub = nh.advertise<ajl::RssReading>("readings", 100);
+    waitUntil([&] { return pub.getNumSubscribers() > 0 && status.get(); }, 30.0);
+    // D0: 35 "crowdsourced" readings at distinct random cells of F (seeded).
+    std::mt19937 rng(3);
+    const auto& F = world.feasibleSet();
+    std::uniform_int_distribution<int> pick(0, static_cast<int>(F.size()) - 1);
+    for (int k = 0; k < 35; ++k)
+    {
+      const ajl::world::Cell c = F.cell(static_cast<std::size_t>(pick(rng)));
+      const auto r = sim->readCell(c);
+      d0.push_back(reading(r.x, r.y, r.rss_dbm));
+      d0.back().position.x = world.geometry().centerX(c.i);
+      d0.back().position.y = world.geometry().centerY(c.j);
+    }
+  }
+
+  void broadcastStaticFrames()
+  {
+    auto make = [](const std::string& child, double x, double y, double yaw) {
+      geometry_msgs::TransformStamped t;
+      t.header.stamp = ros::Time::now();
+      t.header.frame_id = "map";
+      t.child_frame_id = child;
+      t.transform.translation.x = x;
+      t.transform.translation.y = y;
+      t.transform.rotation.z = std::sin(0.5 * yaw);
+      t.transform.rotation.w = std::cos(0.5 * yaw);
+      return t;
+    };
+    tf_static.sendTransform({make("base_link", 35.0, 1.0, 0.0), make("test_sensor", 10.0, 0.0, M_PI / 2)});
+  }
+
+  void publishD0()
+  {
+    for (const auto& r : d0)
+      pub.publish(r);
+  }
+
+  tf2_ros::StaticTransformBroadcaster tf_static;
+  std::string scenario, save_path;
+  ajl::world::WorldModel world;
+  std::unique_ptr<ajl::field::MeasurementSimulator> sim;
+  ros::Publisher pub;
+  std::vector<ajl::RssReading> d0;
+  Latest<ajl::MapperStatus> status;
+  Latest<visualization_msgs::MarkerArray> markers;
+  Latest<ajl::FloatGrid> raw;
+};
+
+Fixture* fx = nullptr;
+
+template <typename Srv>
+bool call(const std::string& name, Srv& srv)
+{
+  if (!ros::service::waitForService(name, ros::Duration(30.0)))
+    return false;
+  return ros::service::call(name, srv);
+}
+
+/** Next waypoints of a planner once it planned from gp_mapper update `update`. */
+bool waypointsOfUpdate(const std::string& planner, std::uint32_t update, ajl::NextWaypoints::Response& out)
+{
+  return waitUntil(
+      [&] {
+        ajl::NextWaypoints srv;
+        srv.request.replan = false;
+        if (!call(planner + "/next_waypoints", srv) || !srv.response.success)
+          return false;
+        out = srv.response;
+        return srv.response.update == update && !srv.response.waypoints.poses.empty();
+      },
+      40.0);
+}
+
+void expectSamePoses(const nav_msgs::Path& a, const nav_msgs::Path& b, const char* what)
+{
+  ASSERT_EQ(a.poses.size(), b.poses.size()) << what;
+  for (std::size_t k = 0; k < a.poses.size(); ++k)
+  {
+    EXPECT_DOUBLE_EQ(a.poses[k].pose.position.x, b.poses[k].pose.position.x) << what << " pose " << k;
+    EXPECT_DOUBLE_EQ(a.poses[k].pose.position.y, b.poses[k].pose.position.y) << what << " pose " << k;
+  }
+}
+}  // namespace
+
+TEST(GpMapper, RejectsBadReadingsCountsThemAndKeepsRunning)
+{
+  ASSERT_TRUE(fx->status.get()) << "no gp_mapper/status";
+  fx->pub.publish(reading(std::nan(""), 0.0, -60.0));
+  fx->pub.publish(reading(0.0, 0.0, std::nan("")));
+  fx->pub.publish(reading(1000.0, 1000.0, -60.0));
+  fx->pub.publish(reading(0.0, 0.0, -60.0, "no_such_frame"));
+  ASSERT_TRUE(waitUntil(
+      [&] {
+        const auto s = fx->status.get();
+        return s->rejected_nonfinite == 2 && s->rejected_off_map == 1 && s->rejected_transform == 1;
+      },
+      30.0))
+      << "rejections not counted: nonfinite " << fx->status.get()->rejected_nonfinite << ", off map "
+      << fx->status.get()->rejected_off_map << ", transform " << fx->status.get()->rejected_transform;
+  EXPECT_EQ(fx->status.get()->accepted, 0u);
+
+  // Still running: the valid readings are accepted and produce updates.
+  fx->publishD0();
+  ASSERT_TRUE(waitUntil([&] { return fx->status.get()->readings == 35 && fx->status.get()->pending == 0; }, 60.0))
+      << "readings in the model: " << fx->status.get()->readings;
+  EXPECT_EQ(fx->status.get()->accepted, 35u);
+  EXPECT_EQ(fx->status.get()->updates, 33u);  // min_batch 1, min_readings 3
+  EXPECT_EQ(fx->status.get()->rejected_nonfinite, 2u);
+}
+
+TEST(GpMapper, PublishesGridsWithExpectedSizesAndFrames)
+{
+  ros::NodeHandle pnh("~");
+  int width = 0, height = 0;
+  std::string frame;
+  ASSERT_TRUE(pnh.getParam("expected_width", width));
+  ASSERT_TRUE(pnh.getParam("expected_height", height));
+  pnh.param<std::string>("expected_frame", frame, "map");
+  ros::NodeHandle nh;
+  for (const char* layer : {"mean", "stddev", "acquisition"})
+  {
+    const auto grid =
+        ros::topic::waitForMessage<nav_msgs::OccupancyGrid>(std::string("gp_mapper/") + layer, nh, ros::Duration(20));
+    ASSERT_TRUE(grid) << layer;
+    EXPECT_EQ(static_cast<int>(grid->info.width), width) << layer;
+    EXPECT_EQ(static_cast<int>(grid->info.height), height) << layer;
+    EXPECT_EQ(grid->header.frame_id, frame) << layer;
+    ASSERT_EQ(grid->data.size(), static_cast<std::size_t>(width * height));
+    const auto unknown = std::count(grid->data.begin(), grid->data.end(), static_cast<int8_t>(-1));
+    EXPECT_EQ(static_cast<std::size_t>(unknown), grid->data.size() - fx->world.feasibleSet().size()) << layer;
+    EXPECT_TRUE(std::all_of(grid->data.begin(), grid->data.end(), [](int8_t v) { return v >= -1 && v <= 100; }));
+    const auto scale =
+        ros::topic::waitForMessage<ajl::GridScale>(std::string("gp_mapper/") + layer + "_scale", nh, ros::Duration(20));
+    ASSERT_TRUE(scale) << layer;
+    EXPECT_LE(scale->min, scale->max) << layer;
+  }
+  const auto raw = fx->raw.get();
+  ASSERT_TRUE(raw);
+  EXPECT_EQ(raw->header.frame_id, frame);
+  ASSERT_EQ(raw->data.size(), static_cast<std::size_t>(width * height));
+  const auto nan = std::count_if(raw->data.begin(), raw->data.end(), [](double v) { return std::isnan(v); });
+  EXPECT_EQ(static_cast<std::size_t>(nan), raw->data.size() - fx->world.feasibleSet().size());
+  const auto est = ros::topic::waitForMessage<ajl::JammerEstimate>("gp_mapper/estimates", nh, ros::Duration(20));
+  ASSERT_TRUE(est);
+  EXPECT_TRUE(est->sme_valid);
+  EXPECT_TRUE(est->boe_valid);
+  EXPECT_EQ(est->header.frame_id, frame);
+  const auto plan = ros::topic::waitForMessage<nav_msgs::Path>("aucb_planner/plan", nh, ros::Duration(20));
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(plan->header.frame_id, frame);
+}
+
+TEST(GpMapper, TransformsReadingsFromAnotherFrame)
+{
+  // test_sensor = map translated by (10, 0) and rotated by +90 deg: (2, 3) in test_sensor is (7, 2) in map.
+  const std::uint32_t before = fx->status.get()->readings;
+  const auto cell = fx->world.geometry().cellAt(7.0, 2.0);
+  ASSERT_TRUE(fx->world.feasibleSet().contains(cell));
+  fx->pub.publish(reading(2.0, 3.0, fx->sim->expected(cell), "test_sensor"));
+  ASSERT_TRUE(waitUntil([&] { return fx->status.get()->readings == before + 1; }, 30.0));
+  fx->d0.push_back(reading(7.0, 2.0, fx->sim->expected(cell)));  // the same reading in the map frame, for replays
+  ASSERT_TRUE(waitUntil(
+      [&] {
+        const auto m = fx->markers.get();
+        if (!m)
+          return false;
+        for (const auto& mk : m->markers)
+          if (mk.ns == "readings" && mk.points.size() == before + 1)
+            return std::abs(mk.points.back().x - 7.0) < 1e-6 && std::abs(mk.points.back().y - 2.0) < 1e-6;
+        return false;
+      },
+      20.0))
+      << "the transformed reading is not at (7, 2) in the map frame";
+}
+
+TEST(GpMapper, ResetSaveLoadAndRestartGiveTheSameNextWaypoints)
+{
+  const std::uint32_t updates = fx->status.get()->updates;
+  ajl::NextWaypoints::Response before;
+  ASSERT_TRUE(waypointsOfUpdate("aucb_planner", updates, before)) << "planner did not plan from update " << updates;
+
+  ajl::Save save;
+  ASSERT_TRUE(call("gp_mapper/save", save));
+  ASSERT_TRUE(save.response.success) << save.response.message;
+  EXPECT_EQ(save.response.readings, fx->status.get()->readings);
+  ASSERT_TRUE(std::filesystem::exists(save.response.path));
+
+  // Reset, then load the save file: the same model, so the same plan.
+  std_srvs::Trigger reset;
+  ASSERT_TRUE(call("gp_mapper/reset", reset));
+  ASSERT_TRUE(reset.response.success);
+  std_srvs::Trigger reset_planner;
+  ASSERT_TRUE(call("aucb_planner/reset", reset_planner));
+  ASSERT_TRUE(waitUntil([&] { return fx->status.get()->readings == 0 && fx->status.get()->updates == 0; }, 10.0));
+  ajl::Save load;
+  load.request.path = save.response.path;
+  ASSERT_TRUE(call("gp_mapper/load", load));
+  ASSERT_TRUE(load.response.success) << load.response.message;
+  ajl::NextWaypoints::Response loaded;
+  ASSERT_TRUE(waypointsOfUpdate("aucb_planner", updates, loaded));
+  expectSamePoses(before.waypoints, loaded.waypoints, "waypoints after load");
+  expectSamePoses(before.plan, loaded.plan, "plan after load");
+
+  // Reset, then the same readings again through the topic.
+  ASSERT_TRUE(call("gp_mapper/reset", reset));
+  ASSERT_TRUE(call("aucb_planner/reset", reset_planner));
+  ASSERT_TRUE(waitUntil([&] { return fx->status.get()->readings == 0; }, 10.0));
+  fx->publishD0();
+  ajl::NextWaypoints::Response refed;
+  ASSERT_TRUE(waypointsOfUpdate("aucb_planner", updates, refed));
+  expectSamePoses(before.waypoints, refed.waypoints, "waypoints after reset + same readings");
+
+  // A restarted process resuming from the save file.
+  const std::string dir = std::filesystem::read_symlink("/proc/self/exe").parent_path().string();
+  const std::string exe = dir + "/gp_mapper";
+  ASSERT_TRUE(std::filesystem::exists(exe)) << exe;
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0)
+  {
+    const std::string scenario = "_scenario:=" + fx->scenario;
+    const std::string resume = "_resume_from:=" + save.response.path;
+    execl(exe.c_str(), exe.c_str(), "__name:=gp_mapper_resumed", scenario.c_str(), resume.c_str(),
+          "_reading_log:=/tmp/ajl_test_gp_mapper_resumed.csv", "_min_batch:=1", "_min_readings:=3",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  ajl::NextWaypoints::Response resumed;
+  const bool ok = waypointsOfUpdate("aucb_planner_resumed", updates, resumed);
+  kill(pid, SIGINT);
+  int wstatus = 0;
+  waitpid(pid, &wstatus, 0);
+  ASSERT_TRUE(ok) << "the planner of the restarted gp_mapper did not plan from update " << updates;
+  expectSamePoses(before.waypoints, resumed.waypoints, "waypoints after restart");
+  expectSamePoses(before.plan, resumed.plan, "plan after restart");
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_gp_mapper");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  Fixture fixture;
+  fx = &fixture;
+  const int rc = RUN_ALL_TESTS();
+  fx = nullptr;
+  spinner.stop();
+  return rc;
+}
