@@ -123,6 +123,9 @@ def parse_args(argv):
     p.add_argument("--hole-neighbours", type=int, default=6,
                    help="an unreached free cell with at least this many reached free neighbours is a Monte-Carlo "
                         "hole and gets their power mean (default 6; 9 disables)")
+    p.add_argument("--path-check", type=int, default=0,
+                   help="also compare N random lit cells (and N/3 floor cells) with exact point receivers "
+                        "(PathSolver); ~0.1 s per cell (default 0 = off)")
     p.add_argument("--allow-enclosed-jammer", action="store_true",
                    help="accept a jammer outside the largest connected free region (e.g. in a courtyard)")
     p.add_argument("--source", default="", help="extra text for scenario.yaml `source`")
@@ -384,6 +387,47 @@ def validate(args, geom, field_db, free, rx_pts, jam):
     return summary, ok, lines
 
 
+def path_check(args, mi, scene, field_db, free, rx_pts, jam, count):
+    """Compare the radio map with exact point receivers (PathSolver, power sum of paths) at random free cells.
+
+    Takes `count` cells above the floor (spread over distance) and count // 3 at the floor; ~0.1 s per receiver.
+    """
+    import numpy as np
+    from sionna.rt import PathSolver, Receiver
+    rng = np.random.default_rng(args.seed)
+    flat = field_db.ravel()
+    pts = rx_pts.reshape(-1, 3)
+    lit = np.flatnonzero(free.ravel() & (flat > args.floor_dbm))
+    dark = np.flatnonzero(free.ravel() & (flat <= args.floor_dbm))
+    order = lit[np.argsort(np.linalg.norm(pts[lit, :2] - jam[None, :2], axis=1))]
+    pick = list(order[np.linspace(0, len(order) - 1, min(count, len(order))).astype(int)]) if len(order) else []
+    if len(dark):
+        pick += list(rng.choice(dark, size=min(max(1, count // 3), len(dark)), replace=False))
+    for k, idx in enumerate(pick):
+        scene.add(Receiver(name=f"ajl_check_{k}", position=mi.Point3f(*(float(c) for c in pts[idx]))))
+    paths = PathSolver()(scene, max_depth=args.max_depth, los=True, specular_reflection=True,
+                         diffuse_reflection=False, refraction=args.refraction,
+                         diffraction=not args.no_diffraction, samples_per_src=10 ** 6, seed=args.seed)
+    a = np.array(paths.a[0]) + 1j * np.array(paths.a[1])
+    pg = np.sum(np.abs(a) ** 2, axis=tuple(range(1, a.ndim)))
+    for k in range(len(pick)):
+        scene.remove(f"ajl_check_{k}")
+    lines = ["point-receiver check (PathSolver power sum vs radio map, both at the floor where weaker):",
+             f"  {'x':>8} {'y':>8} {'dist':>6} {'map':>7} {'paths':>7} {'diff':>6}"]
+    diffs = []
+    for k, idx in enumerate(pick):
+        ps = max(args.tx_power_dbm + 10.0 * np.log10(pg[k]) if pg[k] > 0 else -np.inf, args.floor_dbm)
+        dist = float(np.linalg.norm(pts[idx] - jam))
+        diffs.append(flat[idx] - ps)
+        lines.append(f"  {pts[idx][0]:8.1f} {pts[idx][1]:8.1f} {dist:6.0f} {flat[idx]:7.1f} {ps:7.1f} "
+                     f"{flat[idx] - ps:+6.1f}")
+    d = np.abs(np.array(diffs))
+    lines.append(f"  {len(d)} cells: median |diff| {np.median(d):.1f} dB, {int(np.sum(d <= 3))} within 3 dB")
+    for ln in lines:
+        print(ln, flush=True)
+    return lines
+
+
 # ---------------------------------------------------------------------------------------------------------------
 # Output
 
@@ -569,6 +613,10 @@ def main(argv):
              f"spikes removed {n_spikes}, holes filled {n_holes}")
     log(stats)
     summary, ok, check_lines = validate(args, geom, field, free, rx_pts, jam)
+    if args.path_check > 0:
+        t_pc = time.time()
+        check_lines += path_check(args, mi, scene, field, free, rx_pts, jam, args.path_check)
+        log(f"point-receiver check took {time.time() - t_pc:.1f} s")
     fmax = np.nanmax(field)
     kmax = np.nanargmax(field)
     amax = np.array([X.ravel()[kmax], Y.ravel()[kmax]])
