@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// rostest: the closed-loop simulation on maps/tiny_canyon localises the jammer (test_closed_loop.test).
+// rostest: the closed-loop simulation on maps/tiny_canyon localises the jammer (test_closed_loop.test: two nodes;
+// test_jammer_localizer.test: the single-process executable, same test with ~prefix).
 #include <active_jammer_localization/FloatGrid.h>
 #include <active_jammer_localization/JammerEstimate.h>
 #include <active_jammer_localization/RssReading.h>
@@ -27,6 +28,9 @@ TEST(ClosedLoop, EstimateConvergesToTheJammerAndGridsHaveTheScenarioShape)
   ASSERT_TRUE(pnh.getParam("scenario", scenario));
   pnh.param("tolerance_m", tolerance_m, tolerance_m);
   pnh.param("timeout_s", timeout_s, timeout_s);
+  // "" for the two nodes, "jammer_localizer/" for the single-process executable.
+  std::string prefix;
+  pnh.param<std::string>("prefix", prefix, "");
   const auto world = ajl::world::WorldModel::load(scenario);
   ASSERT_TRUE(world.scenario().jammer.has_value()) << "the scenario has no jammer";
   const auto jammer = world.scenario().jammer->position;
@@ -38,8 +42,8 @@ TEST(ClosedLoop, EstimateConvergesToTheJammerAndGridsHaveTheScenarioShape)
   nav_msgs::Path::ConstPtr plan;
   long plans = 0;
   ros::Subscriber est_sub = nh.subscribe<ajl::JammerEstimate>(
-      "gp_mapper/estimates", 10, [&](const ajl::JammerEstimate::ConstPtr& m) { estimate = m; });
-  ros::Subscriber plan_sub = nh.subscribe<nav_msgs::Path>("aucb_planner/plan", 10, [&](const nav_msgs::Path::ConstPtr& m) {
+      prefix + "gp_mapper/estimates", 10, [&](const ajl::JammerEstimate::ConstPtr& m) { estimate = m; });
+  ros::Subscriber plan_sub = nh.subscribe<nav_msgs::Path>(prefix + "aucb_planner/plan", 10, [&](const nav_msgs::Path::ConstPtr& m) {
     plan = m;
     ++plans;
   });
@@ -102,12 +106,12 @@ TEST(ClosedLoop, EstimateConvergesToTheJammerAndGridsHaveTheScenarioShape)
   ROS_INFO_STREAM("closed loop: error " << error << " m after " << (ros::WallTime::now() - start).toSec() << " s, "
                                         << estimate->readings << " readings, " << plans << " plans");
 
-  const auto grid = ros::topic::waitForMessage<nav_msgs::OccupancyGrid>("gp_mapper/acquisition", nh, ros::Duration(10));
+  const auto grid = ros::topic::waitForMessage<nav_msgs::OccupancyGrid>(prefix + "gp_mapper/acquisition", nh, ros::Duration(10));
   ASSERT_TRUE(grid);
   EXPECT_EQ(static_cast<int>(grid->info.width), world.geometry().nx);
   EXPECT_EQ(static_cast<int>(grid->info.height), world.geometry().ny);
   EXPECT_EQ(grid->header.frame_id, "map");
-  const auto raw = ros::topic::waitForMessage<ajl::FloatGrid>("gp_mapper/acquisition_raw", nh, ros::Duration(10));
+  const auto raw = ros::topic::waitForMessage<ajl::FloatGrid>(prefix + "gp_mapper/acquisition_raw", nh, ros::Duration(10));
   ASSERT_TRUE(raw);
   EXPECT_EQ(raw->data.size(), world.geometry().cellCount());
   ASSERT_TRUE(plan);
