@@ -338,7 +338,8 @@ void GpMapperNode::publishOutputs()
   // The planner link first: it is what the latency is about.
   if (static_cast<std::size_t>(acq.size()) == nF)
   {
-    FloatGridPtr raw = boost::make_shared<FloatGrid>(toFloatGrid(world_, acq, params_.acquisition, "dBm", frame_id_, stamp));
+    FloatGridPtr raw =
+        boost::make_shared<FloatGrid>(toFloatGrid(world_, acq, params_.acquisition, "dBm", frame_id_, stamp));
     raw->readings = static_cast<std::uint32_t>(L.readings());
     raw->update = static_cast<std::uint32_t>(L.updates());
     raw->has_target = last_step_.exploit;

@@ -247,7 +247,8 @@ nav_msgs::Path toPath(const world::GridGeometry& geometry, const std::vector<wor
     // Heading towards the next cell (the last pose keeps the previous heading).
     const std::size_t a = k + 1 < cells.size() ? k : (k > 0 ? k - 1 : k);
     const std::size_t b = k + 1 < cells.size() ? k + 1 : k;
-    const double yaw = std::atan2(static_cast<double>(cells[b].j - cells[a].j), static_cast<double>(cells[b].i - cells[a].i));
+    const double yaw =
+        std::atan2(static_cast<double>(cells[b].j - cells[a].j), static_cast<double>(cells[b].i - cells[a].i));
     ps.pose.orientation.z = std::sin(0.5 * yaw);
     ps.pose.orientation.w = std::cos(0.5 * yaw);
     path.poses.push_back(ps);

@@ -43,7 +43,8 @@ TEST(ClosedLoop, EstimateConvergesToTheJammerAndGridsHaveTheScenarioShape)
   long plans = 0;
   ros::Subscriber est_sub = nh.subscribe<ajl::JammerEstimate>(
       prefix + "gp_mapper/estimates", 10, [&](const ajl::JammerEstimate::ConstPtr& m) { estimate = m; });
-  ros::Subscriber plan_sub = nh.subscribe<nav_msgs::Path>(prefix + "aucb_planner/plan", 10, [&](const nav_msgs::Path::ConstPtr& m) {
+  ros::Subscriber plan_sub =
+      nh.subscribe<nav_msgs::Path>(prefix + "aucb_planner/plan", 10, [&](const nav_msgs::Path::ConstPtr& m) {
     plan = m;
     ++plans;
   });
@@ -106,12 +107,14 @@ TEST(ClosedLoop, EstimateConvergesToTheJammerAndGridsHaveTheScenarioShape)
   ROS_INFO_STREAM("closed loop: error " << error << " m after " << (ros::WallTime::now() - start).toSec() << " s, "
                                         << estimate->readings << " readings, " << plans << " plans");
 
-  const auto grid = ros::topic::waitForMessage<nav_msgs::OccupancyGrid>(prefix + "gp_mapper/acquisition", nh, ros::Duration(10));
+  const auto grid =
+      ros::topic::waitForMessage<nav_msgs::OccupancyGrid>(prefix + "gp_mapper/acquisition", nh, ros::Duration(10));
   ASSERT_TRUE(grid);
   EXPECT_EQ(static_cast<int>(grid->info.width), world.geometry().nx);
   EXPECT_EQ(static_cast<int>(grid->info.height), world.geometry().ny);
   EXPECT_EQ(grid->header.frame_id, "map");
-  const auto raw = ros::topic::waitForMessage<ajl::FloatGrid>(prefix + "gp_mapper/acquisition_raw", nh, ros::Duration(10));
+  const auto raw =
+      ros::topic::waitForMessage<ajl::FloatGrid>(prefix + "gp_mapper/acquisition_raw", nh, ros::Duration(10));
   ASSERT_TRUE(raw);
   EXPECT_EQ(raw->data.size(), world.geometry().cellCount());
   ASSERT_TRUE(plan);
