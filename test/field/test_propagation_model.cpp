@@ -122,8 +122,10 @@ TEST(PropagationModel, MakeFieldOnAGrid)
   EXPECT_NEAR(f.rss(c), std::max(friisDbm(30.0, p.frequency_hz, d), -60.0), 1e-9);
   // Far cells are raised to the floor.
   for (double v : f.values())
+  {
     if (!std::isnan(v))
       EXPECT_GE(v, -60.0);
+  }
   EXPECT_THROW(m.makeField(g, std::vector<std::uint8_t>(3, 0), 0.0), std::invalid_argument);
 }
 
