@@ -14,6 +14,19 @@ if(NOT PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python used by catkin")
 endif()
 
+# rosrun skips every executable below <package>/build/ (its find has `! -regex "$pkgdir/build/.*"`), so a devel
+# space inside this package's own build/ directory would hide our nodes and tools from rosrun. Keep the devel space
+# beside it in <package>/devel and leave build/devel as a link to it, so `source build/devel/setup.bash` still works.
+if(NOT DEFINED CATKIN_DEVEL_PREFIX AND CMAKE_BINARY_DIR STREQUAL "${CMAKE_SOURCE_DIR}/build")
+  set(CATKIN_DEVEL_PREFIX "${CMAKE_SOURCE_DIR}/devel")
+  file(MAKE_DIRECTORY "${CATKIN_DEVEL_PREFIX}")
+  if(NOT IS_SYMLINK "${CMAKE_BINARY_DIR}/devel")
+    # A real build/devel is a stale devel space of an older layout: generated files only, safe to replace.
+    file(REMOVE_RECURSE "${CMAKE_BINARY_DIR}/devel")
+    execute_process(COMMAND ${CMAKE_COMMAND} -E create_symlink ../devel "${CMAKE_BINARY_DIR}/devel")
+  endif()
+endif()
+
 find_package(catkin REQUIRED COMPONENTS
   roscpp tf2 tf2_ros std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs message_generation)
 find_package(Eigen3 REQUIRED)
