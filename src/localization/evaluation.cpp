@@ -478,6 +478,34 @@ void writeTiming(const std::string& path, const std::vector<IterationRow>& rows,
     }
   o << "\nStage columns are medians [ms]; refit = hyperparameter optimisation on refit iterations, else the "
        "regressor's O(n^2) update.\n";
+  // Where the time goes: each stage's share of the summed stage times, all trials and iterations (D0 fit included).
+  o << "\n| scenario | method | refit % | posterior % | acquisition % | plan % | mean per iteration incl. D0 [ms] |\n";
+  o << "|---|---|---|---|---|---|---|\n";
+  for (std::size_t s = 0; s < ranks.scenarios.size(); ++s)
+    for (std::size_t m = 0; m < ranks.methods.size(); ++m)
+    {
+      double sum[4] = {0, 0, 0, 0};
+      double wall = 0.0;
+      long count = 0;
+      for (const IterationRow& r : rows)
+      {
+        if (r.scenario != ranks.scenarios[s] || r.method != ranks.methods[m])
+          continue;
+        const double v[4] = {r.refit_ms, r.posterior_ms, r.acquisition_ms, r.plan_ms};
+        for (int i = 0; i < 4; ++i)
+          if (std::isfinite(v[i]))
+            sum[i] += v[i];
+        if (std::isfinite(r.wall_ms))
+          wall += r.wall_ms;
+        ++count;
+      }
+      const double total = sum[0] + sum[1] + sum[2] + sum[3];
+      if (count == 0 || total <= 0.0)
+        continue;
+      o << "| " << ranks.scenarios[s] << " | " << ranks.methods[m] << " | " << fmt(100.0 * sum[0] / total, 1)
+        << " | " << fmt(100.0 * sum[1] / total, 1) << " | " << fmt(100.0 * sum[2] / total, 1) << " | "
+        << fmt(100.0 * sum[3] / total, 1) << " | " << fmt(wall / static_cast<double>(count), 1) << " |\n";
+    }
   if (run_seconds > 0)
     o << "Run wall time: " << fmt(run_seconds, 1) << " s with --jobs " << jobs << ".\n";
 }

@@ -41,7 +41,9 @@ LocalizerParams paperProfile()
 LocalizerParams bestProfile()
 {
   LocalizerParams p;
-  p.mean = MeanKind::LogDistance;
+  // Zero mean, not the physics mean: on both bundled cities the log-distance theta lands 60-80 m from the jammer
+  // (median) and 3 of 20 munich trials locked onto a secondary peak with it (docs/RESULTS.md, ablation).
+  p.mean = MeanKind::Zero;
   p.floor_noise = true;
   p.refit_every = 10;
   p.refit_growth = 0.2;

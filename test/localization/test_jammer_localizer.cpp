@@ -77,7 +77,9 @@ TEST(JammerLocalizer, BoeIsTheBestReadingAndSmeTheMeanArgmax)
   const world::WorldModel& w = tinyWorld();
   const world::FeasibleSet& F = w.feasibleSet();
   const int peak = static_cast<int>(F.size()) / 3;
-  for (const LocalizerParams& p : {paperProfile(), bestProfile()})
+  LocalizerParams physics = bestProfile();
+  physics.mean = MeanKind::LogDistance;
+  for (const LocalizerParams& p : {paperProfile(), bestProfile(), physics})
   {
     JammerLocalizer loc(w, p, F.cell(0));
     EXPECT_FALSE(loc.update());  // nothing queued

@@ -91,8 +91,8 @@ struct LocalizerParams
  *         iteration, UCB kappa = 2, A-UCB* delta = 50, b0 = 35, b_n = 2). */
 LocalizerParams paperProfile();
 
-/** @brief Our default: physics mean, floor noise, warm refits when the data grew by 20 % (at most every 10 updates)
- *         with rank-b updates between, and the exploitation step. */
+/** @brief Our default: floor noise, warm refits when the data grew by 20 % (at most every 10 updates) with rank-b
+ *         updates between, and the exploitation step; zero mean (the physics mean is `mean = LogDistance`). */
 LocalizerParams bestProfile();
 
 /** @brief "paper" or "best". @throw std::invalid_argument naming the value */
