@@ -124,7 +124,9 @@ TEST(PropagationModel, MakeFieldOnAGrid)
   for (double v : f.values())
   {
     if (!std::isnan(v))
+    {
       EXPECT_GE(v, -60.0);
+    }
   }
   EXPECT_THROW(m.makeField(g, std::vector<std::uint8_t>(3, 0), 0.0), std::invalid_argument);
 }
