@@ -12,40 +12,14 @@
 #include <vector>
 
 #include "active_jammer_localization/world/grid_geometry.h"
+#include "test_support.h"
 
 namespace ajl_field_test
 {
 namespace world = active_jammer_localization::world;
 
-/** A temporary directory removed on destruction. */
-class TempDir
-{
-public:
-  TempDir()
-  {
-    std::string tmpl = (std::filesystem::temp_directory_path() / "ajl_field_XXXXXX").string();
-    if (mkdtemp(tmpl.data()) == nullptr)
-      throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir()
-  {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string file(const std::string& name) const { return path_ + "/" + name; }
-
-private:
-  std::string path_;
-};
-
-inline void writeText(const std::string& path, const std::string& text)
-{
-  std::ofstream out(path);
-  out << text;
-}
+using ajl_test_support::TempDir;
+using ajl_test_support::writeText;
 
 /** 5 x 4 grid at 2 m with origin (-4, 10). */
 inline world::GridGeometry smallGrid()
