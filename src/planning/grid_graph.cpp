@@ -2,7 +2,6 @@
 #include "active_jammer_localization/planning/grid_graph.h"
 
 #include <cstdlib>
-#include <limits>
 
 namespace active_jammer_localization
 {
@@ -45,22 +44,7 @@ GridGraph::GridGraph(const world::FeasibleSet& feasible)
 int GridGraph::nearestIndex(const world::Cell& c) const
 {
   const int direct = indexOf(c);
-  if (direct >= 0)
-    return direct;
-  int best = -1;
-  long best_d2 = std::numeric_limits<long>::max();
-  for (std::size_t k = 0; k < cells_.size(); ++k)
-  {
-    const long di = cells_[k].i - c.i;
-    const long dj = cells_[k].j - c.j;
-    const long d2 = di * di + dj * dj;
-    if (d2 < best_d2)
-    {
-      best_d2 = d2;
-      best = static_cast<int>(k);
-    }
-  }
-  return best;
+  return direct >= 0 ? direct : world::nearestCellIndex(cells_, c);
 }
 
 bool GridGraph::stepAllowed(int a, int b) const

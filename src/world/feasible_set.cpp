@@ -89,17 +89,14 @@ FeasibleSet::FeasibleSet(const GridGeometry& geometry, const std::vector<std::ui
     }
 }
 
-int FeasibleSet::nearestIndex(const Cell& c) const
+int nearestCellIndex(const std::vector<Cell>& cells, const Cell& c)
 {
-  const int direct = indexOf(c);
-  if (direct >= 0)
-    return direct;
   int best = -1;
   long best_d2 = std::numeric_limits<long>::max();
-  for (std::size_t k = 0; k < cells_.size(); ++k)
+  for (std::size_t k = 0; k < cells.size(); ++k)
   {
-    const long di = cells_[k].i - c.i;
-    const long dj = cells_[k].j - c.j;
+    const long di = cells[k].i - c.i;
+    const long dj = cells[k].j - c.j;
     const long d2 = di * di + dj * dj;
     if (d2 < best_d2)
     {
@@ -108,6 +105,12 @@ int FeasibleSet::nearestIndex(const Cell& c) const
     }
   }
   return best;
+}
+
+int FeasibleSet::nearestIndex(const Cell& c) const
+{
+  const int direct = indexOf(c);
+  return direct >= 0 ? direct : nearestCellIndex(cells_, c);
 }
 
 }  // namespace world

@@ -61,6 +61,12 @@ private:
 };
 
 /**
+ * @brief Position in `cells` of the cell nearest to c (squared Euclidean distance in cells; the first on ties),
+ *        or -1 when `cells` is empty. O(cells.size()).
+ */
+int nearestCellIndex(const std::vector<Cell>& cells, const Cell& c);
+
+/**
  * @brief True when the 8-neighbour step from a to b (|di|,|dj| <= 1) stays on free cells and
  *        does not cut an obstacle corner. Cells outside the grid count as obstacles.
  */
