@@ -15,15 +15,15 @@ jobs="${AJL_JOBS:-$(nproc)}"
 export PATH="/usr/bin:/bin:$PATH"
 
 install_missing_packages() {
-  local wanted missing=()
-  wanted=$(sed -e 's/#.*//' -e '/^\s*$/d' "$here/scripts/debian-packages.txt")
-  for p in $wanted; do
+  local wanted=() missing=()
+  read -r -d '' -a wanted < <(sed -e 's/#.*//' -e '/^\s*$/d' "$here/scripts/debian-packages.txt") || true
+  for p in "${wanted[@]}"; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
       missing+=("$p")
     fi
   done
   if [ ${#missing[@]} -eq 0 ]; then
-    echo "[bootstrap] all ${#wanted} Debian packages present"
+    echo "[bootstrap] all ${#wanted[@]} Debian packages present"
     return
   fi
   echo "[bootstrap] installing ${#missing[@]} missing Debian packages: ${missing[*]}"
