@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -71,6 +72,36 @@ inline void checkFinite(const Eigen::VectorXd& p, Eigen::Index expected, const c
   {
     throw std::invalid_argument(std::string(who) + ": non-finite log parameter");
   }
+}
+
+/** @brief [log s^2, log l_1 .. log l_d]: the log-parameter layout of every single ARD kernel (SE, Matern). */
+inline Eigen::VectorXd ardLogParams(double variance, const Eigen::VectorXd& lengthscales)
+{
+  Eigen::VectorXd p(lengthscales.size() + 1);
+  p(0) = std::log(variance);
+  p.tail(lengthscales.size()) = lengthscales.array().log().matrix();
+  return p;
+}
+
+/** @brief Inverse of ardLogParams, after checking size and finiteness (message prefixed by `who`). */
+inline void setArdLogParams(const Eigen::VectorXd& log_params, const char* who, double& variance,
+                            Eigen::VectorXd& lengthscales)
+{
+  const Eigen::Index dim = lengthscales.size();
+  checkFinite(log_params, dim + 1, who);
+  variance = std::exp(log_params(0));
+  lengthscales = log_params.tail(dim).array().exp().matrix();
+}
+
+/** @brief Names matching ardLogParams. */
+inline std::vector<std::string> ardParamNames(int dim)
+{
+  std::vector<std::string> names{"log_variance"};
+  for (int d = 0; d < dim; ++d)
+  {
+    names.push_back("log_lengthscale_" + std::to_string(d));
+  }
+  return names;
 }
 
 }  // namespace detail

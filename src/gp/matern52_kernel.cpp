@@ -30,27 +30,17 @@ Matern52Kernel::Matern52Kernel(int dimension, double variance, double lengthscal
 
 Eigen::VectorXd Matern52Kernel::logParams() const
 {
-  Eigen::VectorXd p(dim_ + 1);
-  p(0) = std::log(variance_);
-  p.tail(dim_) = lengthscales_.array().log().matrix();
-  return p;
+  return detail::ardLogParams(variance_, lengthscales_);
 }
 
 void Matern52Kernel::setLogParams(const Eigen::VectorXd& log_params)
 {
-  detail::checkFinite(log_params, dim_ + 1, "Matern52Kernel");
-  variance_ = std::exp(log_params(0));
-  lengthscales_ = log_params.tail(dim_).array().exp().matrix();
+  detail::setArdLogParams(log_params, "Matern52Kernel", variance_, lengthscales_);
 }
 
 std::vector<std::string> Matern52Kernel::paramNames() const
 {
-  std::vector<std::string> names{"log_variance"};
-  for (int d = 0; d < dim_; ++d)
-  {
-    names.push_back("log_lengthscale_" + std::to_string(d));
-  }
-  return names;
+  return detail::ardParamNames(dim_);
 }
 
 Eigen::MatrixXd Matern52Kernel::cross(const Eigen::MatrixXd& X1, const Eigen::MatrixXd& X2) const
