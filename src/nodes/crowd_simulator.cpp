@@ -13,6 +13,7 @@
 
 #include "active_jammer_localization/field/field_map.h"
 #include "active_jammer_localization/field/measurement_simulator.h"
+#include "active_jammer_localization/ros/field_simulator_node.h"
 #include "active_jammer_localization/world/world_model.h"
 
 namespace ajl = active_jammer_localization;
@@ -60,15 +61,8 @@ int main(int argc, char** argv)
     for (int k = 0; k < n; ++k)
     {
       const auto r = sim.readCell(F.cell(static_cast<std::size_t>(cells[static_cast<std::size_t>(k)])));
-      ajl::RssReading m;
-      m.header.frame_id = world.scenario().frame_id.empty() ? "map" : world.scenario().frame_id;
-      m.header.stamp = ros::Time::now();
-      m.position.x = r.x;
-      m.position.y = r.y;
-      m.position.z = world.scenario().measurement.receiver_height;
-      m.rss_dbm = r.rss_dbm;
-      m.variance = r.variance;
-      pub.publish(m);
+      pub.publish(ajl::toRssReadingMsg(r, world.scenario().frame_id.empty() ? "map" : world.scenario().frame_id,
+                                       ros::Time::now(), world.scenario().measurement.receiver_height));
     }
     ROS_INFO_STREAM("crowd_simulator: published " << n << " crowdsourced readings (D0) on " << pub.getTopic());
     ros::WallDuration(2.0).sleep();  // keep the connection until the queue is flushed

@@ -18,6 +18,7 @@
 
 #include "active_jammer_localization/field/field_map.h"
 #include "active_jammer_localization/field/measurement_simulator.h"
+#include "active_jammer_localization/ros/field_simulator_node.h"
 #include "active_jammer_localization/world/world_model.h"
 
 namespace ajl = active_jammer_localization;
@@ -80,13 +81,7 @@ int main(int argc, char** argv)
   for (int k = 0; k < warmup + count && ros::ok(); ++k)
   {
     const auto r = sim.readCell(F.cell(static_cast<std::size_t>(pick(rng))));
-    ajl::RssReading m;
-    m.header.frame_id = "map";
-    m.header.stamp = ros::Time::now();
-    m.position.x = r.x;
-    m.position.y = r.y;
-    m.rss_dbm = r.rss_dbm;
-    m.variance = r.variance;
+    const ajl::RssReading m = ajl::toRssReadingMsg(r, "map", ros::Time::now(), 0.0);
     std::unique_lock<std::mutex> lock(mutex);
     const long before = received;
     const Clock::time_point sent = Clock::now();
