@@ -1,0 +1,104 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
+"""Convergence curves of several ajl_eval runs on the same seeds, against a reference run.
+
+usage: compare_runs.py METHOD REF_LABEL=DIR [LABEL=DIR ...] [--trials N] [--metric boe_m|sme_m] [--summary]
+
+For each scenario and run: the metric's median / 75th percentile / max over trials at iterations
+0, 10, 20, 30, 40, 60, 80 (those present), the mean of the median curve over all iterations (lower = faster),
+and how many iterations have a median (q75) above the reference's by more than 0.05 m. Only trials present in
+every run are used, so the comparison is paired (the trial seed fixes start cell, D0 and noise).
+--summary: one row per run instead, with per scenario "mean of the median curve / median at 30 / q75 at the last
+iteration", and the number of trials still more than 10 m off at the last iteration (all scenarios).
+Markdown on stdout.
+"""
+import csv
+import sys
+from collections import defaultdict
+
+from ablation_table import quantile
+
+MARKS = (0, 10, 20, 30, 40, 60, 80)
+
+
+def load(path, method, metric):
+    runs = defaultdict(dict)  # scenario -> (trial, iteration) -> value
+    for r in csv.DictReader(open(path + "/iterations.csv")):
+        if r["method"] == method:
+            runs[r["scenario"]][(int(r["trial"]), int(r["iteration"]))] = float(r[metric])
+    return runs
+
+
+def curves(values, trials, iterations):
+    out = {}
+    for it in iterations:
+        v = [values[(t, it)] for t in trials]
+        out[it] = (quantile(v, 0.5), quantile(v, 0.75), max(v))
+    return out
+
+
+def main(argv):
+    args, trials_limit, metric, summary = [], None, "boe_m", False
+    i = 1
+    while i < len(argv):
+        if argv[i] == "--trials":
+            trials_limit = int(argv[i + 1])
+            i += 2
+        elif argv[i] == "--summary":
+            summary = True
+            i += 1
+        elif argv[i] == "--metric":
+            metric = argv[i + 1]
+            i += 2
+        else:
+            args.append(argv[i])
+            i += 1
+    if len(args) < 2:
+        print(__doc__)
+        return 2
+    method = args[0]
+    runs = [(label, load(d, method, metric)) for label, d in (a.split("=", 1) for a in args[1:])]
+    scenarios = sorted(set.intersection(*(set(r) for _, r in runs)))
+    table = {}  # (label, scenario) -> (mean median, median@30, q75@80)
+    for s in scenarios:
+        keys = set.intersection(*(set(r[s]) for _, r in runs))
+        trials = sorted({t for t, _ in keys})
+        if trials_limit is not None:
+            trials = trials[:trials_limit]
+        iterations = sorted({it for _, it in keys})
+        trials = [t for t in trials if all((t, it) in keys for it in iterations)]
+        if not trials:
+            continue
+        marks = [m for m in MARKS if m in iterations]
+        for label, r in runs:
+            c = curves(r[s], trials, iterations)
+            last = iterations[-1]
+            fails = sum(1 for t in trials if r[s][(t, last)] > 10.0)
+            table[(label, s)] = (sum(c[it][0] for it in iterations) / len(iterations),
+                                 c[min(30, last)][0], c[last][1], fails)
+        if summary:
+            continue
+        print(f"\n### {s}: {method} {metric}, {len(trials)} paired trials (median / q75 / max)\n")
+        print("| run | " + " | ".join(f"it {m}" for m in marks) + " | mean median | iters median worse | iters q75 worse |")
+        print("|---|" + "---|" * (len(marks) + 3))
+        ref = curves(runs[0][1][s], trials, iterations)
+        for label, r in runs:
+            c = curves(r[s], trials, iterations)
+            worse_med = sum(1 for it in iterations if c[it][0] > ref[it][0] + 0.05)
+            worse_q75 = sum(1 for it in iterations if c[it][1] > ref[it][1] + 0.05)
+            mean_med = sum(c[it][0] for it in iterations) / len(iterations)
+            cells = " | ".join(f"{c[m][0]:.1f} / {c[m][1]:.1f} / {c[m][2]:.0f}" for m in marks)
+            print(f"| {label} | {cells} | {mean_med:.2f} | {worse_med} | {worse_q75} |")
+    if summary:
+        print(f"\n{method} {metric}: mean of the median curve / median at 30 / q75 at the last iteration\n")
+        print("| run | " + " | ".join(scenarios) + " | mean of the mean medians | trials > 10 m at the end |")
+        print("|---|" + "---|" * (len(scenarios) + 2))
+        for label, _ in runs:
+            vals = [table[(label, s)] for s in scenarios if (label, s) in table]
+            cells = " | ".join(f"{a:.2f} / {b:.1f} / {c:.1f}" for a, b, c, _ in vals)
+            print(f"| {label} | {cells} | {sum(v[0] for v in vals) / len(vals):.2f} | {sum(v[3] for v in vals)} |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
