@@ -11,6 +11,10 @@
 frame_id: ""
 # How long to wait for a reading's transform [s]. Default 0.2.
 tf_timeout: 0.2
+# Robot frame: its pose (frame_id -> robot_frame, latest tf2) tells the model where the robot is, for the local
+# exploitation step (target next to the peak only when the peak is within one iteration's budget). Without a
+# transform the model keeps its last agent cell. Default "base_link".
+robot_frame: base_link
 # Update the model (and publish) after this many new accepted readings. Default 1 (lowest latency). The paper
 # measures b_n = 2 readings per iteration; a robot reading at 1-10 Hz may prefer 5-20.
 min_batch: 1
@@ -36,7 +40,8 @@ marker_estimate_size: 3.0
 obstacle_min_height: 0.5
 
 # --- The localizer (localization::LocalizerParams). `profile` sets them all; any key below overrides it. ---
-# "best" (physics mean, floor noise, warm refits, exploitation step) or "paper" (the paper's exact loop).
+# "best" (zero mean, floor noise, warm refits, exploitation and local exploitation steps) or "paper" (the paper's
+# exact loop).
 profile: best
 # GP acquisition: ucb | ei | pi | thompson. Default ucb.
 acquisition: ucb
@@ -46,6 +51,7 @@ kappa: 2.0
 seed: 1
 # Other keys (profile values unless set): mean (zero|constant|log_distance), noise_variance [dB^2, <= 0 = the
 # scenario's], floor_noise, floor_band_db, floor_noise_factor, restarts, warm_restarts, refit_every, refit_growth,
-# refit_cold, max_fit_iterations, exploit, exploit_radius [m], region_beta, stop_window, stop_radius [m],
+# refit_cold, max_fit_iterations, exploit, exploit_radius [m], region_beta, local_every (0 = off),
+# local_radius [m], stop_window, stop_radius [m],
 # stop_region [m], readings_per_iteration, budget_steps, lambda_len, lambda_info, connectivity (the last five only
 # shape the exploitation target; aucb_planner plans).

@@ -57,7 +57,7 @@ def main(argv):
         print(__doc__)
         return 2
     method = args[0]
-    runs = [(label, load(d, method, metric)) for label, d in (a.split("=", 1) for a in args[1:])]
+    runs = [(label, load(d, method, metric)) for label, d in (a.rsplit("=", 1) for a in args[1:])]
     scenarios = sorted(set.intersection(*(set(r) for _, r in runs)))
     table = {}  # (label, scenario) -> (mean median, median@30, q75@80)
     for s in scenarios:

@@ -214,7 +214,8 @@ std::vector<IterationRow> runTrial(const ScenarioContext& ctx, const Task& task,
   std::vector<IterationRow> rows;
   rows.reserve(static_cast<std::size_t>(iterations) + 1);
   double path_m = 0.0;
-  auto record = [&](int iteration, double wall_ms, bool exploit) {
+  // exploit column: 0 = acquisition target, 1 = exploitation step, 2 = local exploitation step.
+  auto record = [&](int iteration, double wall_ms, int exploit) {
     const Estimates& e = loc.estimates();
     const StageTimes& t = loc.stageTimes();
     IterationRow r;
@@ -230,7 +231,7 @@ std::vector<IterationRow> runTrial(const ScenarioContext& ctx, const Task& task,
     r.wall_ms = rounded(wall_ms, 3);
     r.kappa = task.kappa;
     r.region_m = rounded(e.region_radius_m);
-    r.exploit = exploit ? 1 : 0;
+    r.exploit = exploit;
     r.stop = e.stop ? 1 : 0;
     r.refit_ms = rounded(t.refit_ms, 3);
     r.posterior_ms = rounded(t.posterior_ms, 3);
@@ -243,7 +244,7 @@ std::vector<IterationRow> runTrial(const ScenarioContext& ctx, const Task& task,
   for (int k : d0)
     reading(k);
   loc.update();
-  record(0, std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), false);
+  record(0, std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), 0);
   for (int n = 1; n <= iterations; ++n)
   {
     t0 = Clock::now();
@@ -252,7 +253,8 @@ std::vector<IterationRow> runTrial(const ScenarioContext& ctx, const Task& task,
     for (const world::Cell& c : s.waypoints)
       reading(F.indexOf(c));
     loc.update();
-    record(n, std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), s.exploit);
+    record(n, std::chrono::duration<double, std::milli>(Clock::now() - t0).count(),
+           s.exploit ? 1 : (s.local ? 2 : 0));
   }
   return rows;
 }
@@ -540,6 +542,7 @@ Overrides of the profile (ablation):
   --mean zero|constant|log_distance   --floor-noise on|off      --refit-every K  --refit-growth G  --refit-cold on|off
   --restarts R  --warm-restarts R  --max-fit-iterations N  --warm-max-fit-iterations N
   --exploit on|off        --exploit-radius M      --region-beta B
+  --local-every K (0 = off)   --local-radius M
   --b0 N  --bn N  --delta STEPS|inf  --lambda-len X  --lambda-info X  --noise-variance DB2 (<=0: scenario's)
   --acquisition ucb|ei|pi|thompson   --connectivity 4|8
 )";
@@ -711,6 +714,16 @@ EvalOptions parseEvalArgs(const std::vector<std::string>& args)
     {
       const double d = parseDouble(a, value());
       overrides.push_back([d](LocalizerParams& p) { p.exploit_radius_m = d; });
+    }
+    else if (a == "--local-every")
+    {
+      const long k = parseInt(a, value());
+      overrides.push_back([k](LocalizerParams& p) { p.local_every = static_cast<int>(k); });
+    }
+    else if (a == "--local-radius")
+    {
+      const double d = parseDouble(a, value());
+      overrides.push_back([d](LocalizerParams& p) { p.local_radius_m = d; });
     }
     else if (a == "--region-beta")
     {

@@ -112,6 +112,13 @@ world::Cell JammerLocalizer::agentCell() const
   return world_.feasibleSet().cell(static_cast<std::size_t>(agent_));
 }
 
+void JammerLocalizer::setAgentCell(const world::Cell& cell)
+{
+  const world::FeasibleSet& F = world_.feasibleSet();
+  const int k = F.indexOf(cell);
+  agent_ = k >= 0 ? k : F.nearestIndex(cell);
+}
+
 ReadingStatus JammerLocalizer::addReading(const Reading& r)
 {
   const bool variance_ok = std::isnan(r.variance) || (std::isfinite(r.variance) && r.variance > 0.0);
@@ -286,6 +293,39 @@ void JammerLocalizer::computeEstimates()
   estimates_ = std::move(e);
 }
 
+int JammerLocalizer::localTarget() const
+{
+  const world::FeasibleSet& F = world_.feasibleSet();
+  const world::GridGeometry& g = world_.geometry();
+  const Estimate& sme = estimates_.sme;
+  if (!sme.valid || best_reading_ < 0 || variance_.size() != mean_.size())
+    return -1;
+  const double best_y = y_all_[best_reading_];
+  // Only when the peak is within one iteration's budget of the agent: interleaving a far local target with far
+  // global ones makes the budget-cut paths oscillate between the two and measure neither.
+  const world::Cell& a = F.cell(static_cast<std::size_t>(agent_));
+  const double budget_m = params_.budget_steps * g.resolution;
+  if (std::hypot(g.centerX(a.i) - sme.x, g.centerY(a.j) - sme.y) > budget_m)
+    return -1;
+  const int reach = static_cast<int>(std::ceil(params_.local_radius_m / g.resolution));
+  int best = -1;
+  for (int dj = -reach; dj <= reach; ++dj)
+    for (int di = -reach; di <= reach; ++di)
+    {
+      if (std::hypot(di * g.resolution, dj * g.resolution) > params_.local_radius_m)
+        continue;
+      const int k = F.indexOf(world::Cell{sme.cell.i + di, sme.cell.j + dj});
+      if (k < 0 || k == agent_ || visits_[k] > 0)
+        continue;
+      // Only where the surrogate still allows a reading above the best one.
+      if (mean_[k] + params_.kappa * std::sqrt(std::max(variance_[k], 0.0)) <= best_y)
+        continue;
+      if (best < 0 || acquisition_map_[k] > acquisition_map_[best])
+        best = k;
+    }
+  return best;
+}
+
 StepResult JammerLocalizer::plan()
 {
   const world::FeasibleSet& F = world_.feasibleSet();
@@ -328,6 +368,15 @@ StepResult JammerLocalizer::plan()
       {
         request.target = F.cell(static_cast<std::size_t>(best));
         out.exploit = true;
+      }
+    }
+    else if (params_.local_every > 0 && backed && updates_ % params_.local_every == 0)
+    {
+      const int local = localTarget();
+      if (local >= 0)
+      {
+        request.target = F.cell(static_cast<std::size_t>(local));
+        out.local = true;
       }
     }
   }

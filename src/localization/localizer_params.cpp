@@ -51,6 +51,9 @@ LocalizerParams bestProfile()
   p.warm_restarts = 1;
   p.warm_max_fit_iterations = 50;
   p.exploit = true;
+  // Local exploitation: chosen on held-out Sionna scenarios (florence, san_francisco, other munich/etoile areas),
+  // not on the bundled evaluation ones: -23 % area under the median BOE curve, no more failed trials.
+  p.local_every = 1;
   return p;
 }
 
@@ -90,6 +93,8 @@ void validate(const LocalizerParams& p)
   require(p.refit_growth >= 0.0 && std::isfinite(p.refit_growth), "refit_growth must be finite and >= 0");
   require(p.max_fit_iterations >= 1 && p.warm_max_fit_iterations >= 1, "max_fit_iterations must be >= 1");
   require(p.exploit_radius_m >= 0.0 && p.region_beta >= 0.0, "exploit_radius_m, region_beta must be >= 0");
+  require(p.local_every >= 0 && std::isfinite(p.local_radius_m) && p.local_radius_m >= 0.0,
+          "local_every >= 0 and local_radius_m finite and >= 0");
   require(p.stop_window >= 1 && p.stop_radius_m >= 0.0 && p.stop_region_m >= 0.0, "stop rule values");
 }
 

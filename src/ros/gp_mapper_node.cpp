@@ -65,6 +65,7 @@ bool GpMapperNode::loadParams()
     return false;
   }
   pnh_.param<std::string>("frame_id", frame_id_, "");
+  pnh_.param<std::string>("robot_frame", robot_frame_, "base_link");
   pnh_.param("tf_timeout", tf_timeout_s_, 0.2);
   pnh_.param("min_batch", min_batch_, 1);
   pnh_.param("min_readings", min_readings_, 3);
@@ -190,7 +191,7 @@ void GpMapperNode::resetModel()
 {
   const world::FeasibleSet& F = world_.feasibleSet();
   const world::GridGeometry& g = world_.geometry();
-  // The localizer's own agent cell only matters for its exploitation step; the planner uses the tf2 pose.
+  // The localizer's agent cell starts at the map centre until the robot pose (robot_frame) is known.
   const world::Cell centre{g.nx / 2, g.ny / 2};
   const world::Cell start = F.cell(static_cast<std::size_t>(std::max(0, F.nearestIndex(centre))));
   localizer_ = std::make_unique<localization::JammerLocalizer>(world_, params_, start);
@@ -296,8 +297,18 @@ bool GpMapperNode::ingest()
 {
   if (!localizer_->update())
     return false;
-  // plan() computes the acquisition map over F and, with the exploitation step, the target; the path it plans
-  // from the localizer's own agent cell is not used (aucb_planner plans from the tf2 pose).
+  // plan() computes the acquisition map over F and, with the exploitation steps, the target; the path it plans is
+  // not used (aucb_planner plans from the tf2 pose), but the local step needs to know where the robot is.
+  try
+  {
+    const geometry_msgs::TransformStamped t = tf_->lookupTransform(frame_id_, robot_frame_, ros::Time(0));
+    localizer_->setAgentCell(world_.geometry().cellAt(t.transform.translation.x, t.transform.translation.y));
+  }
+  catch (const tf2::TransformException& e)
+  {
+    ROS_DEBUG_STREAM_THROTTLE(5.0, pnh_.getNamespace() << ": no robot pose " << frame_id_ << " -> " << robot_frame_
+                                                       << " (" << e.what() << "); the model keeps its last agent cell");
+  }
   last_step_ = localizer_->plan();
   pending_ = 0;
   events_.push_back(LogEvent{LogEvent::Type::kUpdate, {}});
@@ -342,7 +353,7 @@ void GpMapperNode::publishOutputs()
         boost::make_shared<FloatGrid>(toFloatGrid(world_, acq, params_.acquisition, "dBm", frame_id_, stamp));
     raw->readings = static_cast<std::uint32_t>(L.readings());
     raw->update = static_cast<std::uint32_t>(L.updates());
-    raw->has_target = last_step_.exploit;
+    raw->has_target = last_step_.exploit || last_step_.local;  // the planner plans to it instead of the argmax
     if (raw->has_target)
       raw->target = cellCenter(world_.geometry(), last_step_.target);
     if (acquisition_callback_)

@@ -94,6 +94,8 @@ bool loadLocalizerParams(const ros::NodeHandle& pnh, localization::LocalizerPara
     override(pnh, "exploit", p.exploit);
     override(pnh, "exploit_radius", p.exploit_radius_m);
     override(pnh, "region_beta", p.region_beta);
+    override(pnh, "local_every", p.local_every);
+    override(pnh, "local_radius", p.local_radius_m);
     override(pnh, "stop_window", p.stop_window);
     override(pnh, "stop_radius", p.stop_radius_m);
     override(pnh, "stop_region", p.stop_region_m);

@@ -197,6 +197,8 @@ TEST(JammerLocalizerParams, ProfilesAndValidation)
   EXPECT_TRUE(paper.refit_cold);
   EXPECT_EQ(paper.mean, MeanKind::Zero);
   EXPECT_FALSE(paper.exploit);
+  EXPECT_EQ(paper.local_every, 0);
+  EXPECT_EQ(bestProfile().local_every, 1);
   EXPECT_THROW(profileByName("fastest"), std::invalid_argument);
   LocalizerParams bad = paper;
   bad.lambda_info = 2.0;
@@ -205,4 +207,46 @@ TEST(JammerLocalizerParams, ProfilesAndValidation)
   bad.readings_per_iteration = 0;
   EXPECT_THROW(validate(bad), std::invalid_argument);
   EXPECT_THROW(meanKindFromString("quadratic"), std::invalid_argument);
+}
+
+TEST(JammerLocalizer, LocalExploitationTargetsAnUnmeasuredCellNearThePeak)
+{
+  const world::WorldModel& w = tinyWorld();
+  const world::FeasibleSet& F = w.feasibleSet();
+  const int peak = static_cast<int>(F.size()) / 3;
+  LocalizerParams p = bestProfile();
+  p.exploit = false;  // only the local step may redirect the target
+  p.local_every = 1;
+  p.local_radius_m = 8.0;
+  const world::Cell near = F.cell(peak);
+  JammerLocalizer loc(w, p, near);
+  addBump(loc, w, peak, 30);
+  ASSERT_TRUE(loc.update());
+  const Estimates e = loc.estimates();
+  const StepResult s = loc.plan();
+  ASSERT_TRUE(s.local);
+  EXPECT_FALSE(s.exploit);
+  EXPECT_LE(std::hypot(w.geometry().centerX(s.target.i) - e.sme.x, w.geometry().centerY(s.target.j) - e.sme.y),
+            p.local_radius_m + 1e-9);
+  EXPECT_NE(s.target, F.cell(peak));  // the peak cell was measured already
+
+  // Off (the paper), on a non-local update parity, and with the peak beyond one iteration's budget: the
+  // acquisition's own target.
+  const world::Cell far = F.cell(static_cast<int>(F.size()) - 1);
+  LocalizerParams short_budget = p;
+  short_budget.budget_steps = 2.0;
+  JammerLocalizer beyond(w, short_budget, far);
+  addBump(beyond, w, peak, 30);
+  beyond.update();
+  EXPECT_FALSE(beyond.plan().local);
+  p.local_every = 0;
+  JammerLocalizer off(w, p, near);
+  addBump(off, w, peak, 30);
+  off.update();
+  EXPECT_FALSE(off.plan().local);
+  p.local_every = 2;  // update 1 is odd: global
+  JammerLocalizer odd(w, p, near);
+  addBump(odd, w, peak, 30);
+  odd.update();
+  EXPECT_FALSE(odd.plan().local);
 }

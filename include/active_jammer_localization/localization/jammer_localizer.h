@@ -94,6 +94,7 @@ struct StepResult
   std::vector<world::Cell> waypoints;       //!< b_n measurement cells, in order
   double length_m = 0.0;                    //!< walked this step [m]
   bool exploit = false;                     //!< the exploitation step chose the target
+  bool local = false;                       //!< the local exploitation step chose the target
 };
 
 /**
@@ -131,6 +132,9 @@ public:
   const Estimates& estimates() const { return estimates_; }
   const StageTimes& stageTimes() const { return times_; }
   world::Cell agentCell() const;
+  /** @brief Where the robot is now (a ROS wrapper that plans elsewhere tells the core); snapped to the nearest F
+   *         cell when not in F. The local exploitation step and the strategy plan from here. */
+  void setAgentCell(const world::Cell& cell);
   int agentIndex() const { return agent_; }
   /** @brief Posterior mean over F [dBm] and variance [dB^2] (variance empty for rm/ris, which do not need it). */
   Eigen::VectorXd posteriorMean() const { return mean_; }
@@ -157,6 +161,8 @@ private:
   gp::GpRegressor makeRegressor() const;
   void fitAll(bool cold);
   void computeEstimates();
+  /** @brief F index of the local exploitation target (LocalizerParams::local_every), -1 if none qualifies. */
+  int localTarget() const;
   Estimate cellEstimate(const world::Cell& c) const;
 
   const world::WorldModel& world_;

@@ -78,6 +78,14 @@ struct LocalizerParams
   bool exploit = false;
   double exploit_radius_m = 12.0;   //!< [m]
   double region_beta = 2.0;         //!< credible region: mu + beta sigma >= max(mu - beta sigma) [-]
+  /** @brief Local (trust-region) exploitation: every local_every-th plan, while the model's peak is backed by the
+   *         best reading (SME within exploit_radius_m of the BOE), target the highest-acquisition unmeasured cell
+   *         within local_radius_m of the SME, if its UCB still exceeds the best reading (improvement possible there)
+   *         and the SME lies within one iteration's budget (budget_steps cells) of the agent.
+   *         The other plans explore globally. Finishes a found peak without waiting for the global credible region to
+   *         shrink (the jammer field's peak is sharp: a reading 7 m off is ~14 dB below one at 1.4 m). 0 = off [0]. */
+  int local_every = 0;
+  double local_radius_m = 12.0;     //!< [m]
 
   // --- Stop rule (reported, the evaluation always runs `iterations`) ---
   int stop_window = 10;             //!< SME estimate within stop_radius_m for this many updates [10]
@@ -92,7 +100,8 @@ struct LocalizerParams
 LocalizerParams paperProfile();
 
 /** @brief Our default: floor noise, warm refits when the data grew by 20 % (at most every 10 updates) with rank-b
- *         updates between, and the exploitation step; zero mean (the physics mean is `mean = LogDistance`). */
+ *         updates between, the exploitation step and local exploitation at every plan; zero mean (the physics mean
+ *         is `mean = LogDistance`). */
 LocalizerParams bestProfile();
 
 /** @brief "paper" or "best". @throw std::invalid_argument naming the value */

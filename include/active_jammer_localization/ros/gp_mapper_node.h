@@ -92,6 +92,7 @@ private:
   // Parameters (config/gp_mapper.yaml).
   std::string scenario_;
   std::string frame_id_;
+  std::string robot_frame_;             // robot pose for the local exploitation step (tf2, optional)
   double tf_timeout_s_ = 0.2;
   int min_batch_ = 1;
   int min_readings_ = 3;
