@@ -52,6 +52,6 @@ seed: 1
 # Other keys (profile values unless set): mean (zero|constant|log_distance), noise_variance [dB^2, <= 0 = the
 # scenario's], floor_noise, floor_band_db, floor_noise_factor, restarts, warm_restarts, refit_every, refit_growth,
 # refit_cold, max_fit_iterations, exploit, exploit_radius [m], region_beta, local_every (0 = off),
-# local_radius [m], stop_window, stop_radius [m],
+# local_radius [m], local_patience (0 = never give up), stop_window, stop_radius [m],
 # stop_region [m], readings_per_iteration, budget_steps, lambda_len, lambda_info, connectivity (the last five only
 # shape the exploitation target; aucb_planner plans).

@@ -542,7 +542,7 @@ Overrides of the profile (ablation):
   --mean zero|constant|log_distance   --floor-noise on|off      --refit-every K  --refit-growth G  --refit-cold on|off
   --restarts R  --warm-restarts R  --max-fit-iterations N  --warm-max-fit-iterations N
   --exploit on|off        --exploit-radius M      --region-beta B
-  --local-every K (0 = off)   --local-radius M
+  --local-every K (0 = off)   --local-radius M   --local-patience K (0 = never give up)
   --b0 N  --bn N  --delta STEPS|inf  --lambda-len X  --lambda-info X  --noise-variance DB2 (<=0: scenario's)
   --acquisition ucb|ei|pi|thompson   --connectivity 4|8
 )";
@@ -719,6 +719,11 @@ EvalOptions parseEvalArgs(const std::vector<std::string>& args)
     {
       const long k = parseInt(a, value());
       overrides.push_back([k](LocalizerParams& p) { p.local_every = static_cast<int>(k); });
+    }
+    else if (a == "--local-patience")
+    {
+      const long k = parseInt(a, value());
+      overrides.push_back([k](LocalizerParams& p) { p.local_patience = static_cast<int>(k); });
     }
     else if (a == "--local-radius")
     {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "active_jammer_localization/gp/floor_readings.h"
@@ -332,6 +333,13 @@ StepResult JammerLocalizer::plan()
   StepResult out;
   planning::StrategyRequest request;
   auto t0 = Clock::now();
+  // Patience of the local step: a new best reading (from any step) re-arms it; a local step without one counts.
+  const double best_y = best_reading_ >= 0 ? y_all_[best_reading_] : -std::numeric_limits<double>::infinity();
+  if (best_y > last_plan_best_y_)
+    local_failures_ = 0;
+  else if (last_plan_local_)
+    ++local_failures_;
+  last_plan_best_y_ = best_y;
   if (strategy_->needsAcquisition())
   {
     acquisition_map_ = acquisition_->evaluate(gp_, features_, mean_, variance_);
@@ -370,7 +378,8 @@ StepResult JammerLocalizer::plan()
         out.exploit = true;
       }
     }
-    else if (params_.local_every > 0 && backed && updates_ % params_.local_every == 0)
+    else if (params_.local_every > 0 && backed && updates_ % params_.local_every == 0 &&
+             (params_.local_patience == 0 || local_failures_ < params_.local_patience))
     {
       const int local = localTarget();
       if (local >= 0)
@@ -380,6 +389,7 @@ StepResult JammerLocalizer::plan()
       }
     }
   }
+  last_plan_local_ = out.local;
   times_.acquisition_ms = msSince(t0);
   t0 = Clock::now();
   static const Eigen::VectorXd kEmpty;

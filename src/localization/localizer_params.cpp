@@ -93,8 +93,8 @@ void validate(const LocalizerParams& p)
   require(p.refit_growth >= 0.0 && std::isfinite(p.refit_growth), "refit_growth must be finite and >= 0");
   require(p.max_fit_iterations >= 1 && p.warm_max_fit_iterations >= 1, "max_fit_iterations must be >= 1");
   require(p.exploit_radius_m >= 0.0 && p.region_beta >= 0.0, "exploit_radius_m, region_beta must be >= 0");
-  require(p.local_every >= 0 && std::isfinite(p.local_radius_m) && p.local_radius_m >= 0.0,
-          "local_every >= 0 and local_radius_m finite and >= 0");
+  require(p.local_every >= 0 && std::isfinite(p.local_radius_m) && p.local_radius_m >= 0.0 && p.local_patience >= 0,
+          "local_every >= 0, local_radius_m finite and >= 0, local_patience >= 0");
   require(p.stop_window >= 1 && p.stop_radius_m >= 0.0 && p.stop_region_m >= 0.0, "stop rule values");
 }
 

@@ -96,6 +96,7 @@ bool loadLocalizerParams(const ros::NodeHandle& pnh, localization::LocalizerPara
     override(pnh, "region_beta", p.region_beta);
     override(pnh, "local_every", p.local_every);
     override(pnh, "local_radius", p.local_radius_m);
+    override(pnh, "local_patience", p.local_patience);
     override(pnh, "stop_window", p.stop_window);
     override(pnh, "stop_radius", p.stop_radius_m);
     override(pnh, "stop_region", p.stop_region_m);

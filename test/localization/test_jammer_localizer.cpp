@@ -250,3 +250,37 @@ TEST(JammerLocalizer, LocalExploitationTargetsAnUnmeasuredCellNearThePeak)
   odd.update();
   EXPECT_FALSE(odd.plan().local);
 }
+
+TEST(JammerLocalizer, LocalExploitationGivesUpAfterPatienceWithoutANewBest)
+{
+  const world::WorldModel& w = tinyWorld();
+  const world::FeasibleSet& F = w.feasibleSet();
+  const int peak = static_cast<int>(F.size()) / 3;
+  LocalizerParams p = bestProfile();
+  p.exploit = false;
+  p.local_every = 1;
+  p.local_patience = 2;
+  JammerLocalizer loc(w, p, F.cell(peak));
+  addBump(loc, w, peak, 30);
+  loc.update();
+  // Readings far below the bump's top never raise the best one: two local steps, then the acquisition's target.
+  std::vector<bool> local;
+  for (int n = 0; n < 4; ++n)
+  {
+    const StepResult s = loc.plan();
+    local.push_back(s.local);
+    for (const world::Cell& c : s.waypoints)
+    {
+      Reading r;
+      r.x = w.geometry().centerX(c.i);
+      r.y = w.geometry().centerY(c.j);
+      r.rss_dbm = -100.0;
+      loc.addReading(r);
+    }
+    loc.update();
+  }
+  EXPECT_TRUE(local[0]);
+  EXPECT_TRUE(local[1]);
+  EXPECT_FALSE(local[2]);
+  EXPECT_FALSE(local[3]);
+}

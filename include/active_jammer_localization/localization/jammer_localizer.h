@@ -195,6 +195,10 @@ private:
   StageTimes times_;
   ReadingCounters counters_;
   int updates_ = 0;
+  // Local exploitation patience: consecutive local steps without a new best reading.
+  int local_failures_ = 0;
+  bool last_plan_local_ = false;
+  double last_plan_best_y_ = -std::numeric_limits<double>::infinity();
   int refits_ = 0;
   int last_refit_update_ = 0;
   long last_refit_n_ = 0;

@@ -86,6 +86,10 @@ struct LocalizerParams
    *         shrink (the jammer field's peak is sharp: a reading 7 m off is ~14 dB below one at 1.4 m). 0 = off [0]. */
   int local_every = 0;
   double local_radius_m = 12.0;     //!< [m]
+  /** @brief Give a peak up after this many consecutive local steps that did not raise the best reading, until the
+   *         best reading rises again (like TuRBO's failure tolerance); 0 = never. 4 (TuRBO's max(4, dim)) was slower
+   *         on the held-out scenarios (docs/RESULTS.md), so off. [0] */
+  int local_patience = 0;
 
   // --- Stop rule (reported, the evaluation always runs `iterations`) ---
   int stop_window = 10;             //!< SME estimate within stop_radius_m for this many updates [10]
