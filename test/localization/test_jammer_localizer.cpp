@@ -2,6 +2,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -125,6 +126,19 @@ TEST(JammerLocalizer, PlanGivesBnWaypointsInFAndMovesTheAgent)
 
 namespace
 {
+/** @brief One reading of `rss` dBm at each waypoint. */
+void measureAt(JammerLocalizer& loc, const world::WorldModel& w, const std::vector<world::Cell>& waypoints, double rss)
+{
+  for (const world::Cell& c : waypoints)
+  {
+    Reading r;
+    r.x = w.geometry().centerX(c.i);
+    r.y = w.geometry().centerY(c.j);
+    r.rss_dbm = rss;
+    loc.addReading(r);
+  }
+}
+
 JammerLocalizer runSteps(const world::WorldModel& w, const LocalizerParams& p, int steps)
 {
   JammerLocalizer loc(w, p, w.feasibleSet().cell(0));
@@ -133,14 +147,7 @@ JammerLocalizer runSteps(const world::WorldModel& w, const LocalizerParams& p, i
   for (int n = 1; n <= steps; ++n)
   {
     const StepResult s = loc.plan();
-    for (const world::Cell& c : s.waypoints)
-    {
-      Reading r;
-      r.x = w.geometry().centerX(c.i);
-      r.y = w.geometry().centerY(c.j);
-      r.rss_dbm = -80.0;
-      loc.addReading(r);
-    }
+    measureAt(loc, w, s.waypoints, -80.0);
     loc.update();
   }
   return loc;
@@ -168,14 +175,7 @@ TEST(JammerLocalizer, RefitPolicyCountsRefits)
   for (int n = 1; n <= 6; ++n)
   {
     const StepResult s = loc.plan();
-    for (const world::Cell& c : s.waypoints)
-    {
-      Reading r;
-      r.x = w.geometry().centerX(c.i);
-      r.y = w.geometry().centerY(c.j);
-      r.rss_dbm = -80.0;
-      loc.addReading(r);
-    }
+    measureAt(loc, w, s.waypoints, -80.0);
     loc.update();
   }
   // Updates 0 (cold), 3 and 6 refit.
@@ -269,14 +269,7 @@ TEST(JammerLocalizer, LocalExploitationGivesUpAfterPatienceWithoutANewBest)
   {
     const StepResult s = loc.plan();
     local.push_back(s.local);
-    for (const world::Cell& c : s.waypoints)
-    {
-      Reading r;
-      r.x = w.geometry().centerX(c.i);
-      r.y = w.geometry().centerY(c.j);
-      r.rss_dbm = -100.0;
-      loc.addReading(r);
-    }
+    measureAt(loc, w, s.waypoints, -100.0);
     loc.update();
   }
   EXPECT_TRUE(local[0]);
