@@ -294,14 +294,13 @@ void JammerLocalizer::computeEstimates()
   estimates_ = std::move(e);
 }
 
-int JammerLocalizer::localTarget() const
+int JammerLocalizer::localTarget(double best_y) const
 {
   const world::FeasibleSet& F = world_.feasibleSet();
   const world::GridGeometry& g = world_.geometry();
   const Estimate& sme = estimates_.sme;
   if (!sme.valid || best_reading_ < 0 || variance_.size() != mean_.size())
     return -1;
-  const double best_y = y_all_[best_reading_];
   // Only when the peak is within one iteration's budget of the agent: interleaving a far local target with far
   // global ones makes the budget-cut paths oscillate between the two and measure neither.
   const world::Cell& a = F.cell(static_cast<std::size_t>(agent_));
@@ -381,7 +380,7 @@ StepResult JammerLocalizer::plan()
     else if (params_.local_every > 0 && backed && updates_ % params_.local_every == 0 &&
              (params_.local_patience == 0 || local_failures_ < params_.local_patience))
     {
-      const int local = localTarget();
+      const int local = localTarget(best_y);
       if (local >= 0)
       {
         request.target = F.cell(static_cast<std::size_t>(local));

@@ -161,8 +161,9 @@ private:
   gp::GpRegressor makeRegressor() const;
   void fitAll(bool cold);
   void computeEstimates();
-  /** @brief F index of the local exploitation target (LocalizerParams::local_every), -1 if none qualifies. */
-  int localTarget() const;
+  /** @brief F index of the local exploitation target (LocalizerParams::local_every), -1 if none qualifies.
+   *  @param[in] best_y the best reading so far [dBm] (plan() has it already) */
+  int localTarget(double best_y) const;
   Estimate cellEstimate(const world::Cell& c) const;
 
   const world::WorldModel& world_;
