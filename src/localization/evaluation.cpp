@@ -204,7 +204,7 @@ std::vector<IterationRow> runTrial(const ScenarioContext& ctx, const Task& task,
 
   auto reading = [&](int k) {
     const world::Cell& c = F.cell(static_cast<std::size_t>(k));
-    Reading r;
+    world::Reading r;
     r.x = g.centerX(c.i);
     r.y = g.centerY(c.j);
     r.rss_dbm = truth.sample(k, noise_rng);

@@ -120,7 +120,7 @@ void JammerLocalizer::setAgentCell(const world::Cell& cell)
   agent_ = k >= 0 ? k : F.nearestIndex(cell);
 }
 
-ReadingStatus JammerLocalizer::addReading(const Reading& r)
+ReadingStatus JammerLocalizer::addReading(const world::Reading& r)
 {
   const bool variance_ok = std::isnan(r.variance) || (std::isfinite(r.variance) && r.variance > 0.0);
   if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.rss_dbm) || !variance_ok)

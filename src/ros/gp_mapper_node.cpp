@@ -245,7 +245,7 @@ void GpMapperNode::readingCallback(const RssReadingConstPtr& msg)
     publishStatus();
     return;
   }
-  localization::Reading r;
+  world::Reading r;
   r.x = x;
   r.y = y;
   r.rss_dbm = msg->rss_dbm;
@@ -279,14 +279,14 @@ void GpMapperNode::readingCallback(const RssReadingConstPtr& msg)
     publishStatus();
 }
 
-void GpMapperNode::queue(const localization::Reading& r, bool log)
+void GpMapperNode::queue(const world::Reading& r, bool log)
 {
   // The core already holds the reading (addReading); remember it for markers, the log and save.
   LogEvent e{LogEvent::Type::kReading, r};
   events_.push_back(e);
   if (log)
     log_.append(e);
-  readings_.push_back(MapReading{r.x, r.y, r.rss_dbm});
+  readings_.push_back(r);
   best_rss_ = std::max(best_rss_, r.rss_dbm);
   if (pending_ == 0)
     pending_since_ = ros::Time::now();

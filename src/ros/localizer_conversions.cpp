@@ -285,7 +285,7 @@ JammerEstimate toEstimateMsg(const localization::Estimates& e, double boe_rss_db
 
 visualization_msgs::MarkerArray estimateMarkers(const world::WorldModel& world,
                                                 const localization::Estimates& estimates,
-                                                const std::vector<MapReading>& readings, const std::string& frame_id,
+                                                const std::vector<world::Reading>& readings, const std::string& frame_id,
                                                 const ros::Time& stamp, const EstimateMarkerParams& params)
 {
   const world::GridGeometry& g = world.geometry();
@@ -300,12 +300,12 @@ visualization_msgs::MarkerArray estimateMarkers(const world::WorldModel& world,
     auto m = newMarker(frame_id, stamp, "readings", 0, visualization_msgs::Marker::SPHERE_LIST);
     m.scale.x = m.scale.y = m.scale.z = params.reading_size;
     double lo = readings.front().rss_dbm, hi = lo;
-    for (const MapReading& r : readings)
+    for (const world::Reading& r : readings)
     {
       lo = std::min(lo, r.rss_dbm);
       hi = std::max(hi, r.rss_dbm);
     }
-    for (const MapReading& r : readings)
+    for (const world::Reading& r : readings)
     {
       geometry_msgs::Point p;
       p.x = r.x;

@@ -26,10 +26,10 @@ const world::WorldModel& tinyWorld()
   return w;
 }
 
-Reading at(const world::WorldModel& w, int k, double rss)
+world::Reading at(const world::WorldModel& w, int k, double rss)
 {
   const world::Cell c = w.feasibleSet().cell(k);
-  Reading r;
+  world::Reading r;
   r.x = w.geometry().centerX(c.i);
   r.y = w.geometry().centerY(c.j);
   r.rss_dbm = rss;
@@ -57,7 +57,7 @@ TEST(JammerLocalizer, RejectsNonFiniteAndOffMapReadingsWithCounts)
 {
   const world::WorldModel& w = tinyWorld();
   JammerLocalizer loc(w, paperProfile(), w.feasibleSet().cell(0));
-  Reading r = at(w, 3, -70.0);
+  world::Reading r = at(w, 3, -70.0);
   EXPECT_EQ(loc.addReading(r), ReadingStatus::kAccepted);
   r.rss_dbm = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(loc.addReading(r), ReadingStatus::kRejectedNonFinite);
@@ -131,7 +131,7 @@ void measureAt(JammerLocalizer& loc, const world::WorldModel& w, const std::vect
 {
   for (const world::Cell& c : waypoints)
   {
-    Reading r;
+    world::Reading r;
     r.x = w.geometry().centerX(c.i);
     r.y = w.geometry().centerY(c.j);
     r.rss_dbm = rss;

@@ -18,24 +18,13 @@
 #include "active_jammer_localization/localization/localizer_params.h"
 #include "active_jammer_localization/localization/posterior_cache.h"
 #include "active_jammer_localization/planning/sampling_strategy.h"
+#include "active_jammer_localization/world/reading.h"
 #include "active_jammer_localization/world/world_model.h"
 
 namespace active_jammer_localization
 {
 namespace localization
 {
-/** @brief One RSS reading. */
-struct Reading
-{
-  double x = 0.0;        //!< map frame [m]
-  double y = 0.0;        //!< map frame [m]
-  double rss_dbm = 0.0;  //!< [dBm]
-  /** @brief Reported noise variance [dB^2]; NaN = nominal. A larger value than the nominal scales this reading's
-   *         GP noise (variance / nominal); smaller values are treated as nominal. */
-  double variance = std::numeric_limits<double>::quiet_NaN();
-  double time = 0.0;     //!< [s], kept for bookkeeping
-};
-
 /** @brief What addReading() did with a reading. */
 enum class ReadingStatus
 {
@@ -117,8 +106,10 @@ public:
    */
   JammerLocalizer(const world::WorldModel& world, const LocalizerParams& params, const world::Cell& start);
 
-  /** @brief Queue a reading for the next update(); rejected readings are counted, never silently dropped. */
-  ReadingStatus addReading(const Reading& reading);
+  /** @brief Queue a reading for the next update(); rejected readings are counted, never silently dropped.
+   *  A reported variance above the nominal noise scales this reading's GP noise (variance / nominal); smaller values
+   *  count as nominal, NaN = not reported. */
+  ReadingStatus addReading(const world::Reading& reading);
   const ReadingCounters& readingCounters() const { return counters_; }
 
   /** @brief Ingest the queued readings into the surrogate and recompute the estimates. @return false when nothing

@@ -66,7 +66,7 @@ private:
   /** @brief Reading position in the map frame. @return false (why set) when no transform is available */
   bool toMapFrame(const RssReading& msg, double& x, double& y, std::string& why) const;
   /** @brief Queue an accepted reading (and log it when log = true). */
-  void queue(const localization::Reading& reading, bool log);
+  void queue(const world::Reading& reading, bool log);
   /** @brief update() + plan() of the localizer; returns false when nothing was queued. */
   bool ingest();
   /** @brief ingest(), log the update mark, publish everything. */
@@ -110,7 +110,7 @@ private:
   std::unique_ptr<localization::JammerLocalizer> localizer_;
   ReadingLog log_;
   std::vector<LogEvent> events_;        // since the last reset: what save writes
-  std::vector<MapReading> readings_;    // accepted readings, map frame
+  std::vector<world::Reading> readings_;  // accepted readings, map frame
   int pending_ = 0;
   ros::Time pending_since_;
   ros::Time newest_stamp_;              // newest reading stamp of the pending batch

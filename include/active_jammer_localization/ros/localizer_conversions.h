@@ -19,6 +19,7 @@
 
 #include "active_jammer_localization/localization/jammer_localizer.h"
 #include "active_jammer_localization/localization/localizer_params.h"
+#include "active_jammer_localization/world/reading.h"
 #include "active_jammer_localization/world/world_model.h"
 
 namespace active_jammer_localization
@@ -73,14 +74,6 @@ nav_msgs::Path toPath(const world::GridGeometry& geometry, const std::vector<wor
 JammerEstimate toEstimateMsg(const localization::Estimates& estimates, double boe_rss_dbm, long readings, int update,
                              const std::string& frame_id, const ros::Time& stamp);
 
-/** @brief One accepted reading in the map frame, kept for markers and the save file. */
-struct MapReading
-{
-  double x = 0.0;        //!< map frame [m]
-  double y = 0.0;        //!< map frame [m]
-  double rss_dbm = 0.0;  //!< [dBm]
-};
-
 /** @brief How estimateMarkers() draws. */
 struct EstimateMarkerParams
 {
@@ -97,7 +90,7 @@ struct EstimateMarkerParams
  */
 visualization_msgs::MarkerArray estimateMarkers(const world::WorldModel& world,
                                                 const localization::Estimates& estimates,
-                                                const std::vector<MapReading>& readings, const std::string& frame_id,
+                                                const std::vector<world::Reading>& readings, const std::string& frame_id,
                                                 const ros::Time& stamp,
                                                 const EstimateMarkerParams& params = EstimateMarkerParams());
 

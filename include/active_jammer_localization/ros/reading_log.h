@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "active_jammer_localization/localization/jammer_localizer.h"
+#include "active_jammer_localization/world/reading.h"
 
 namespace active_jammer_localization
 {
@@ -21,7 +21,7 @@ struct LogEvent
     kReset     //!< "X": the model was reset; earlier events no longer count
   };
   Type type = Type::kReading;
-  localization::Reading reading;  //!< kReading only
+  world::Reading reading;  //!< kReading only
 };
 
 /** @brief A parsed log or save file: its events and the `# state <key> <value>` lines of a save file. */

@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef ACTIVE_JAMMER_LOCALIZATION_WORLD_READING_H
+#define ACTIVE_JAMMER_LOCALIZATION_WORLD_READING_H
+
+#include <limits>
+
+namespace active_jammer_localization
+{
+namespace world
+{
+/**
+ * @brief One received-power reading in the map frame: what a receiver reports, what the simulators produce, what
+ *        the localizer ingests and what the reading log stores. The one reading type of the package.
+ */
+struct Reading
+{
+  double x = 0.0;        //!< map frame [m]
+  double y = 0.0;        //!< map frame [m]
+  double rss_dbm = 0.0;  //!< received jammer power (or a dB jamming indicator) [dBm]
+  /** @brief Reported noise variance [dB^2]; NaN = not reported (the localizer uses its nominal noise). */
+  double variance = std::numeric_limits<double>::quiet_NaN();
+  double time = 0.0;     //!< [s] (ROS time in the nodes, iteration-based in the evaluation)
+};
+
+}  // namespace world
+}  // namespace active_jammer_localization
+
+#endif  // ACTIVE_JAMMER_LOCALIZATION_WORLD_READING_H
