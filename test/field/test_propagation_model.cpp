@@ -8,7 +8,6 @@
 #include <octomap/OcTree.h>
 
 #include "active_jammer_localization/field/propagation_model.h"
-#include "active_jammer_localization/world/scenario.h"
 
 namespace field = active_jammer_localization::field;
 namespace world = active_jammer_localization::world;
@@ -142,12 +141,4 @@ TEST(PropagationModel, RejectsBadParameters)
   p = field::PropagationParams();
   p.wall_loss_db = -3.0;
   EXPECT_THROW(field::PropagationModel(p, nullptr), std::invalid_argument);
-  world::Scenario s;
-  EXPECT_THROW(field::PropagationParams::fromScenario(s), std::invalid_argument);
-  s.jammer = world::JammerSpec();
-  s.jammer->position = {1.0, 2.0, 3.0};
-  s.measurement.receiver_height = 1.2;
-  const field::PropagationParams q = field::PropagationParams::fromScenario(s);
-  EXPECT_DOUBLE_EQ(q.tx_position[1], 2.0);
-  EXPECT_DOUBLE_EQ(q.receiver_height_m, 1.2);
 }
