@@ -274,9 +274,6 @@ void WorldModel::finish()
   if (range > 1e-12)
     for (std::size_t k = 0; k < raw.size(); ++k)
       feature_raster_[k] = std::clamp((raw[k] - lo) / range, 0.0, 1.0);
-  height_feature_.resize(static_cast<Eigen::Index>(feasible_.size()));
-  for (std::size_t k = 0; k < feasible_.size(); ++k)
-    height_feature_[static_cast<Eigen::Index>(k)] = feature_raster_[g.linear(feasible_.cell(k))];
   timer.lap("height feature");
 
   auto grid = std::make_shared<mrpt::maps::COccupancyGridMap2D>();

@@ -161,8 +161,8 @@ TEST(WorldModel, FeaturesAreNormalisedGridCoordinatesAndHeight)
   const Eigen::MatrixXd x = w.gpFeatures();
   ASSERT_EQ(x.rows(), static_cast<Eigen::Index>(w.feasibleSet().size()));
   EXPECT_TRUE(x.row(7).isApprox(w.featuresOf(w.feasibleSet().cell(7))));
-  EXPECT_GE(w.heightFeature().minCoeff(), 0.0);
-  EXPECT_DOUBLE_EQ(w.heightFeature().maxCoeff(), 1.0);
+  EXPECT_GE(x.col(2).minCoeff(), 0.0);
+  EXPECT_DOUBLE_EQ(x.col(2).maxCoeff(), 1.0);
   // Next to the 15 m block (NeighbourhoodMax, 10 m): the top; far from every building: 0.
   EXPECT_DOUBLE_EQ(w.heightFeatureAt({5, 3}), 1.0);
   EXPECT_DOUBLE_EQ(w.heightFeatureAt({19, 15}), 0.0);
@@ -174,7 +174,7 @@ TEST(WorldModel, FeaturesAreNormalisedGridCoordinatesAndHeight)
   // The paper's raw height is 0 on every free cell; only the sub-threshold wall (17,2) is non-zero on F.
   EXPECT_DOUBLE_EQ(wl.heightFeatureAt({17, 2}), 1.0);
   EXPECT_DOUBLE_EQ(wl.heightFeatureAt({5, 3}), 0.0);
-  EXPECT_EQ((wl.heightFeature().array() > 0.0).count(), 1);
+  EXPECT_EQ((wl.gpFeatures().col(2).array() > 0.0).count(), 1);
 }
 
 TEST(WorldModel, BrokenScenariosThrowScenarioError)

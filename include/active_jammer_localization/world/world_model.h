@@ -117,11 +117,9 @@ public:
 
   const FeasibleSet& feasibleSet() const { return feasible_; }
 
-  /** @brief Height feature per F index, min-max normalised over F to [0,1] (all 0 when constant on F). */
-  const Eigen::VectorXd& heightFeature() const { return height_feature_; }
   /**
-   * @brief Normalised height feature of any grid cell (same normalisation as heightFeature(), clamped to
-   *        [0,1] for cells outside F). @throw std::out_of_range when c is outside the grid
+   * @brief Normalised height feature of a grid cell: min-max normalised over F to [0,1] (all 0 when constant on
+   *        F), clamped to [0,1] for cells outside F. @throw std::out_of_range when c is outside the grid
    */
   double heightFeatureAt(const Cell& c) const;
 
@@ -167,7 +165,6 @@ private:
   std::vector<float> heights_;
   FeasibleSet feasible_;
   std::vector<double> feature_raster_;  // normalised feature per cell (raster order)
-  Eigen::VectorXd height_feature_;
   std::shared_ptr<const octomap::OcTree> octree_;
   std::shared_ptr<mrpt::maps::COccupancyGridMap2D> grid_;
   double ground_z_ = 0.0;
