@@ -9,6 +9,8 @@
 
 #include "active_jammer_localization/gp/log_distance_mean.h"
 #include "active_jammer_localization/gp/two_scale_se_kernel.h"
+#include "active_jammer_localization/gp/zero_mean.h"
+#include "cholesky.h"
 #include "dense_kernels.h"
 
 namespace active_jammer_localization
@@ -19,12 +21,6 @@ namespace
 {
 constexpr double kLog2Pi = 1.83787706640934548356;
 constexpr Eigen::Index kPredictChunk = 2048;  // query rows per block: keeps the cross-covariance in cache
-
-bool choleskyInPlace(Eigen::MatrixXd& A)
-{
-  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(A);
-  return llt.info() == Eigen::Success && A.diagonal().allFinite();
-}
 }  // namespace
 
 GpRegressor::GpRegressor(KernelPtr kernel, MeanFunctionPtr mean, const GpParams& params)
@@ -55,7 +51,6 @@ GpRegressor::GpRegressor(const GpRegressor& o)
   , L_inv_(o.L_inv_)
   , alpha_(o.alpha_)
   , v_(o.v_)
-  , factor_version_(o.factor_version_)
   , lml_(o.lml_)
   , factor_status_(o.factor_status_)
   , data_status_(o.data_status_)
@@ -168,55 +163,14 @@ void GpRegressor::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const 
   condition();
 }
 
+Eigen::VectorXd GpRegressor::standardizedResidual() const
+{
+  return (y_.array() - scaling_.offset).matrix() / scaling_.scale - mean_->value(X_, scaling_);
+}
+
 Eigen::VectorXd GpRegressor::noiseDiagonal(const Eigen::VectorXd& w) const
 {
   return (noise_variance_ * w.array() + params_.alpha).matrix();
-}
-
-FactorStatus GpRegressor::factorize(Eigen::MatrixXd& A) const
-{
-  FactorStatus st;
-  const Eigen::MatrixXd A0 = A;
-  if (choleskyInPlace(A))
-  {
-    st.decomposition = Decomposition::kLlt;
-    return st;
-  }
-  const double scale = std::max(A0.diagonal().cwiseAbs().mean(), 1e-300);
-  double jitter = params_.jitter_start * scale;
-  for (int step = 0; step < params_.jitter_steps; ++step, jitter *= 10.0)
-  {
-    A = A0;
-    A.diagonal().array() += jitter;
-    if (choleskyInPlace(A))
-    {
-      st.decomposition = Decomposition::kLltJitter;
-      st.jitter = jitter;
-      return st;
-    }
-  }
-  // Last resort: clamp the spectrum (symmetric part) and factor the repaired matrix.
-  const double floor_value = jitter;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (A0 + A0.transpose()));
-  Eigen::VectorXd ev = es.eigenvalues();
-  if (es.info() != Eigen::Success || !ev.allFinite())
-  {
-    ev = Eigen::VectorXd::Constant(A0.rows(), floor_value);
-    A = Eigen::MatrixXd::Identity(A0.rows(), A0.rows()) * floor_value;
-  }
-  else
-  {
-    ev = ev.cwiseMax(floor_value);
-    A = es.eigenvectors() * ev.asDiagonal() * es.eigenvectors().transpose();
-  }
-  A.diagonal().array() += 1e-12 * scale;
-  if (!choleskyInPlace(A))
-  {
-    A = (Eigen::VectorXd::Constant(A0.rows(), std::sqrt(floor_value))).asDiagonal();
-  }
-  st.decomposition = Decomposition::kEigenClamp;
-  st.jitter = floor_value;
-  return st;
 }
 
 void GpRegressor::condition()
@@ -228,27 +182,19 @@ void GpRegressor::condition()
     L_inv_.resize(0, 0);
     alpha_.resize(0);
     v_.resize(0);
-    ++factor_version_;
     lml_ = 0.0;
     factor_status_ = FactorStatus();
     return;
   }
   Eigen::MatrixXd A = kernel_->gram(workspace_);
   A.diagonal() += noiseDiagonal(w_);
-  factor_status_ = factorize(A);
+  factor_status_ = detail::choleskyWithJitter(A, params_.jitter_start, params_.jitter_steps);
   L_ = A.triangularView<Eigen::Lower>();
   L_inv_ = detail::lowerInverse(L_);
-  const Eigen::VectorXd r = (y_.array() - scaling_.offset).matrix() / scaling_.scale - mean_->value(X_, scaling_);
+  const Eigen::VectorXd r = standardizedResidual();
   v_ = L_.triangularView<Eigen::Lower>().solve(r);
   alpha_ = L_.transpose().triangularView<Eigen::Upper>().solve(v_);
   lml_ = -0.5 * v_.squaredNorm() - L_.diagonal().array().log().sum() - 0.5 * static_cast<double>(n) * kLog2Pi;
-  ++factor_version_;
-}
-
-void GpRegressor::refactorize()
-{
-  workspace_.prepare(X_);
-  condition();
 }
 
 void GpRegressor::addPoints(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::VectorXd& noise_scale)
@@ -287,7 +233,7 @@ void GpRegressor::addPoints(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, 
   A22.diagonal().array() += factor_status_.jitter;  // same jitter as the existing block
   const Eigen::MatrixXd B = L_inv_.triangularView<Eigen::Lower>() * A12;
   Eigen::MatrixXd S = A22 - B.transpose() * B;
-  if (!choleskyInPlace(S))
+  if (!detail::choleskyInPlace(S))
   {
     condition();  // the new block is (numerically) dependent: full factorisation with jitter escalation
     return;
@@ -304,7 +250,7 @@ void GpRegressor::addPoints(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, 
   L_inv_.topRightCorner(n, m).setZero();
   L_inv_.bottomLeftCorner(m, n) = lower_left;
   L_inv_.bottomRightCorner(m, m) = L22inv;
-  const Eigen::VectorXd r = (y_.array() - scaling_.offset).matrix() / scaling_.scale - mean_->value(X_, scaling_);
+  const Eigen::VectorXd r = standardizedResidual();
   // The first n entries of L^-1 r are unchanged; forward-substitute only the new block.
   Eigen::VectorXd v(n + m);
   v.head(n) = v_;
@@ -392,7 +338,7 @@ Eigen::VectorXd GpRegressor::samplePosterior(const Eigen::MatrixXd& Xq, std::mt1
     {
       eps(i) = std::sqrt(nd(i)) * n01(rng);
     }
-    const Eigen::VectorXd r = (y_.array() - scaling_.offset).matrix() / scaling_.scale - mean_->value(X_, scaling_);
+    const Eigen::VectorXd r = standardizedResidual();
     const Eigen::VectorXd resid = r - feat.evaluate(X_) * xi - eps;
     correction = L_inv_.transpose().triangularView<Eigen::Upper>() * (L_inv_.triangularView<Eigen::Lower>() * resid);
   }
@@ -500,7 +446,6 @@ std::vector<Eigen::VectorXd> GpRegressor::sampleHyperparameters(int count, std::
   std::vector<Eigen::VectorXd> out;
   const int nk = kernel_->numParams();
   std::uniform_real_distribution<double> u(std::log(params_.noise_min), std::log(params_.noise_max));
-  std::vector<Eigen::VectorXd> kernel_starts, noise_starts;
   for (int i = 0; i < count; ++i)
   {
     Eigen::VectorXd h(numHyperparameters());
@@ -545,13 +490,13 @@ double GpRegressor::lmlAndGradient(const Eigen::VectorXd& h, Eigen::VectorXd* gr
 
   Eigen::MatrixXd A = kernel_->gram(workspace_);
   A.diagonal() += noiseDiagonal(w_);
-  if (!choleskyInPlace(A))
+  if (!detail::choleskyInPlace(A))
   {
     return -std::numeric_limits<double>::infinity();
   }
   const Eigen::MatrixXd& LA = A;
   const auto L = LA.triangularView<Eigen::Lower>();
-  const Eigen::VectorXd r = (y_.array() - scaling_.offset).matrix() / scaling_.scale - mean_->value(X_, scaling_);
+  const Eigen::VectorXd r = standardizedResidual();
   const Eigen::VectorXd v = L.solve(r);
   const Eigen::VectorXd alpha = LA.transpose().triangularView<Eigen::Upper>().solve(v);
   const double lml = -0.5 * v.squaredNorm() - A.diagonal().array().log().sum() - 0.5 * static_cast<double>(n) * kLog2Pi;

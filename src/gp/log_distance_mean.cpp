@@ -100,11 +100,6 @@ void LogDistanceMean::setCandidatePoints(const Eigen::MatrixXd& candidates)
   candidates_ = candidates.leftCols(2);
 }
 
-Eigen::Vector2d LogDistanceMean::thetaMetres(double origin_x, double origin_y) const
-{
-  return Eigen::Vector2d(origin_x + params_.length_scale_m * theta_(0), origin_y + params_.length_scale_m * theta_(1));
-}
-
 Eigen::Vector2d LogDistanceMean::fitAmplitude(const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
                                               const Eigen::Vector2d& theta) const
 {

@@ -3,8 +3,9 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
-#include "dense_kernels.h"
+#include "cholesky.h"
 
 namespace active_jammer_localization
 {
@@ -12,90 +13,165 @@ namespace gp
 {
 namespace
 {
-constexpr Eigen::Index kChunk = 2048;  // query columns per block
+/** @brief The noise diagonal s_n^2 w_i + alpha of GpRegressor for the noise scales w (standardised units). */
+Eigen::VectorXd noiseDiagonal(const GpRegressor& gp, const Eigen::VectorXd& w)
+{
+  return (gp.noiseVariance() * w.array() + gp.params().alpha).matrix();
 }
 
-PosteriorCache::PosteriorCache(Eigen::MatrixXd query) : query_(std::move(query))
+/** @brief Cholesky with the regressor's jitter escalation; only the lower triangle is kept. */
+void factorLower(const GpRegressor& gp, Eigen::MatrixXd& A)
 {
+  detail::choleskyWithJitter(A, gp.params().jitter_start, gp.params().jitter_steps);
+  A.triangularView<Eigen::StrictlyUpper>().setZero();
+}
+}  // namespace
+
+PosteriorCache::PosteriorCache(Eigen::MatrixXd query, bool with_variance, int capacity)
+  : query_(std::move(query)), with_variance_(with_variance), capacity_(std::max(capacity, 1))
+{
+  L_.setZero(capacity_, capacity_);
+  a_.resize(capacity_);
+  V_.resize(capacity_, query_.rows());
 }
 
-bool PosteriorCache::update(const GpRegressor& gp)
+void PosteriorCache::ensureCapacity(Eigen::Index n)
 {
-  if (query_.rows() > 0 && query_.cols() != gp.kernel().dimension())
+  if (n <= capacity_)
+    return;
+  const Eigen::Index c = std::max(n, 2 * capacity_);
+  a_.conservativeResize(c);
+  L_.conservativeResize(c, c);
+  L_.rightCols(c - capacity_).setZero();
+  L_.bottomRows(c - capacity_).setZero();
+  V_.conservativeResize(c, Eigen::NoChange);
+  capacity_ = c;
+}
+
+void PosteriorCache::rebuild(const GpRegressor& gp)
+{
+  const Kernel& k = gp.kernel();
+  const MeanFunction& m = gp.meanFunction();
+  if (query_.rows() > 0 && query_.cols() != k.dimension())
   {
     throw std::invalid_argument("PosteriorCache: query rows have " + std::to_string(query_.cols()) +
-                                " columns, the kernel expects " + std::to_string(gp.kernel().dimension()));
+                                " columns, the kernel expects " + std::to_string(k.dimension()));
   }
-  const Eigen::Index n = gp.size();
-  if (gp.factorVersion() == version_ && rows_ >= 0 && n >= rows_)
+  ++rebuilds_;
+  scaling_ = gp.scaling();
+  hyperparameters_ = gp.hyperparameters();
+  n_ = gp.size();
+  ensureCapacity(n_);
+  prior_mean_ = m.value(query_, scaling_);
+  prior_var_ = k.diag(query_);
+  if (n_ == 0)
   {
-    if (n > rows_)
-    {
-      extend(gp, rows_);
-    }
-    ++incremental_updates_;
-    finish(gp);
-    return true;
+    mean_std_ = prior_mean_;
+    var_std_ = prior_var_;
+    finish();
+    return;
   }
-  full(gp);
-  ++full_updates_;
-  finish(gp);
-  return false;
+  const Eigen::MatrixXd& X = gp.X();
+  const Eigen::VectorXd w = gp.noiseScale().size() == n_ ? gp.noiseScale() : Eigen::VectorXd::Ones(n_);
+  const Eigen::VectorXd r = ((gp.y().array() - scaling_.offset) / scaling_.scale).matrix() - m.value(X, scaling_);
+
+  Eigen::MatrixXd K = k.cross(X, X);
+  K.diagonal() += noiseDiagonal(gp, w);
+  factorLower(gp, K);
+  L_.topLeftCorner(n_, n_) = K;
+  auto L = L_.topLeftCorner(n_, n_).triangularView<Eigen::Lower>();
+  a_.head(n_) = L.solve(r);
+
+  V_.topRows(n_) = k.cross(X, query_).cast<float>();
+  if (with_variance_)
+  {
+    Lf_ = L_.topLeftCorner(n_, n_).cast<float>();
+    Lf_.triangularView<Eigen::Lower>().solveInPlace(V_.topRows(n_));
+    mean_std_ = prior_mean_ + (V_.topRows(n_).transpose() * a_.head(n_).cast<float>()).cast<double>();
+    var_std_ = prior_var_ - V_.topRows(n_).colwise().squaredNorm().transpose().cast<double>();
+  }
+  finish();
 }
 
-void PosteriorCache::full(const GpRegressor& gp)
+void PosteriorCache::append(const GpRegressor& gp)
 {
-  const Eigen::Index n = gp.size(), m = query_.rows();
-  prior_var_ = gp.kernel().diag(query_);
-  prior_mean_ = gp.meanFunction().value(query_, gp.scaling());
-  W_.resize(m, std::max<Eigen::Index>(2 * n, 16));
-  explained_ = Eigen::VectorXd::Zero(m);
-  mu_ = Eigen::VectorXd::Zero(m);
-  if (n > 0)
+  if (gp.size() < n_ || gp.scaling().offset != scaling_.offset || gp.scaling().scale != scaling_.scale ||
+      gp.hyperparameters() != hyperparameters_)
   {
-    const Eigen::MatrixXd Linv = detail::lowerInverse(gp.choleskyFactor());
-    Eigen::MatrixXd Vc;
-    for (Eigen::Index start = 0; start < m; start += kChunk)
-    {
-      const Eigen::Index c = std::min(kChunk, m - start);
-      const Eigen::MatrixXd K = gp.kernel().cross(gp.X(), query_.middleRows(start, c));  // n x c
-      detail::multiply(Linv, detail::Shape::kLower, K, Vc);                             // L^-1 K(X, Q)
-      W_.block(start, 0, c, n) = Vc.transpose();
-      explained_.segment(start, c) = Vc.colwise().squaredNorm().transpose();
-      mu_.segment(start, c).noalias() = Vc.transpose() * gp.whitenedResidual();
-    }
+    throw std::logic_error("PosteriorCache::append: the regressor was refitted or lost readings since rebuild(); "
+                           "call rebuild()");
   }
-  version_ = gp.factorVersion();
-  rows_ = n;
+  const Eigen::Index b = gp.size() - n_;
+  if (b == 0)
+    return;
+  ++appends_;
+  const Kernel& k = gp.kernel();
+  const MeanFunction& m = gp.meanFunction();
+  ensureCapacity(n_ + b);
+  const Eigen::MatrixXd Xb = gp.X().bottomRows(b);
+  const Eigen::VectorXd r_b =
+      ((gp.y().tail(b).array() - scaling_.offset) / scaling_.scale).matrix() - m.value(Xb, scaling_);
+
+  // Block Cholesky: the new rows of L are [l^T, L22] with l = L^-1 K(X, B), L22 L22^T = K(B, B) + D_b - l^T l.
+  Eigen::MatrixXd S = k.cross(Xb, Xb);
+  S.diagonal() += noiseDiagonal(gp, gp.noiseScale().tail(b));
+  Eigen::MatrixXd l;  // n x b
+  Eigen::VectorXd rb_res = r_b;
+  if (n_ > 0)
+  {
+    l = k.cross(gp.X().topRows(n_), Xb);
+    L_.topLeftCorner(n_, n_).triangularView<Eigen::Lower>().solveInPlace(l);
+    S.noalias() -= l.transpose() * l;
+    rb_res.noalias() -= l.transpose() * a_.head(n_);
+  }
+  factorLower(gp, S);
+  auto L22 = S.triangularView<Eigen::Lower>();
+  if (n_ > 0)
+    L_.block(n_, 0, b, n_) = l.transpose();
+  L_.block(n_, n_, b, b) = S;
+  a_.segment(n_, b) = L22.solve(rb_res);
+
+  Eigen::MatrixXf Kbf = k.cross(Xb, query_).cast<float>();  // b x |Q|
+  if (with_variance_)
+  {
+    if (n_ > 0)
+      Kbf.noalias() -= l.transpose().cast<float>() * V_.topRows(n_);
+    Kbf = S.cast<float>().triangularView<Eigen::Lower>().solve(Kbf);
+    V_.middleRows(n_, b) = Kbf;
+    mean_std_ += (Kbf.transpose() * a_.segment(n_, b).cast<float>()).cast<double>();
+    var_std_ -= Kbf.colwise().squaredNorm().transpose().cast<double>();
+  }
+  else
+  {
+    V_.middleRows(n_, b) = Kbf;
+  }
+  n_ += b;
+  finish();
 }
 
-void PosteriorCache::extend(const GpRegressor& gp, Eigen::Index n_old)
+void PosteriorCache::finish()
 {
-  const Eigen::Index n = gp.size(), b = n - n_old;
-  const Eigen::MatrixXd& L = gp.choleskyFactor();
-  const Eigen::MatrixXd L21 = L.block(n_old, 0, b, n_old);
-  const Eigen::MatrixXd L22 = L.block(n_old, n_old, b, b);
-  if (n > W_.cols())
+  Eigen::VectorXd mu;
+  if (n_ == 0)
+    mu = prior_mean_;
+  else if (with_variance_)
+    mu = mean_std_;
+  else
   {
-    W_.conservativeResize(Eigen::NoChange, 2 * n);  // amortised growth
+    const Eigen::VectorXd alpha =
+        L_.topLeftCorner(n_, n_).triangularView<Eigen::Lower>().transpose().solve(a_.head(n_));  // (K + D)^-1 r
+    mu = prior_mean_ + (V_.topRows(n_).transpose() * alpha.cast<float>()).cast<double>();
   }
-  // New columns: (K(Q, X_new) - W_old L21^T) L22^-T.
-  Eigen::MatrixXd Kn = gp.kernel().cross(query_, gp.X().bottomRows(b));  // |Q| x b
-  Kn.noalias() -= W_.leftCols(n_old) * L21.transpose();
-  const Eigen::MatrixXd L22t = L22.transpose();
-  L22t.triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(Kn);  // Kn <- Kn L22^-T
-  W_.middleCols(n_old, b) = Kn;
-  explained_ += Kn.rowwise().squaredNorm();
-  // The first n_old entries of v = L^-1 r are unchanged by addPoints().
-  mu_.noalias() += Kn * gp.whitenedResidual().tail(b);
-  rows_ = n;
-}
-
-void PosteriorCache::finish(const GpRegressor& gp)
-{
-  const double s = gp.scaling().scale;
-  mean_ = (gp.scaling().offset + s * (prior_mean_ + mu_).array()).matrix();
-  variance_ = (s * s * (prior_var_ - explained_).array().max(0.0)).matrix();
+  mean_ = (mu.array() * scaling_.scale + scaling_.offset).matrix();
+  if (with_variance_)
+  {
+    const Eigen::VectorXd& v = n_ == 0 ? prior_var_ : var_std_;
+    variance_ = (v.array().max(0.0) * scaling_.scale * scaling_.scale).matrix();
+  }
+  else
+  {
+    variance_.resize(0);
+  }
 }
 
 }  // namespace gp

@@ -7,10 +7,13 @@
 #include <limits>
 #include <stdexcept>
 
+#include "active_jammer_localization/acquisition/make_acquisition.h"
+#include "active_jammer_localization/gp/constant_mean.h"
+#include "active_jammer_localization/gp/exact_gp_surrogate.h"
 #include "active_jammer_localization/gp/floor_readings.h"
 #include "active_jammer_localization/gp/log_distance_mean.h"
-#include "active_jammer_localization/gp/mean_function.h"
 #include "active_jammer_localization/gp/two_scale_se_kernel.h"
+#include "active_jammer_localization/gp/zero_mean.h"
 #include "active_jammer_localization/localization/metrics.h"
 
 namespace active_jammer_localization
@@ -26,14 +29,14 @@ double msSince(Clock::time_point t0)
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-gp::FitParams fitParamsOf(const LocalizerParams& p, bool warm)
+gp::SurrogateParams surrogateParamsOf(const LocalizerParams& p, bool with_variance)
 {
-  gp::FitParams f;
-  f.restarts = p.restarts;
-  f.warm_restarts = p.warm_restarts;
-  f.seed = p.seed;
-  f.max_iterations = warm ? p.warm_max_fit_iterations : p.max_fit_iterations;
-  return f;
+  gp::SurrogateParams s;
+  s.refit = refitParams(p);
+  s.fit.seed = p.seed * 2654435761u + 17u;
+  s.with_variance = with_variance;
+  s.capacity = p.initial_readings + p.readings_per_iteration * p.iterations + 8;
+  return s;
 }
 
 planning::StrategyParams strategyParamsOf(const LocalizerParams& p)
@@ -60,9 +63,6 @@ JammerLocalizer::JammerLocalizer(const world::WorldModel& world, const Localizer
   , params_(validated(params))
   , features_(world.gpFeatures())
   , floor_(world.scenario().measurement.floor_dbm)
-  , fitter_(fitParamsOf(params, false))
-  , warm_fitter_(fitParamsOf(params, true))
-  , fit_rng_(params.seed * 2654435761u + 17u)
   , strategy_rng_(params.seed * 2246822519u + 3u)
 {
   const world::FeasibleSet& F = world_.feasibleSet();
@@ -70,13 +70,11 @@ JammerLocalizer::JammerLocalizer(const world::WorldModel& world, const Localizer
     throw std::invalid_argument("JammerLocalizer: the feasible set is empty");
   nominal_noise_ =
       params_.noise_variance_db2 > 0.0 ? params_.noise_variance_db2 : world.scenario().measurement.noise_variance;
-  gp_ = makeRegressor();
-  initial_hyperparameters_ = gp_.hyperparameters();
   strategy_ = planning::makeSamplingStrategy(params_.strategy, strategyParamsOf(params_));
   if (strategy_->needsAcquisition())
     acquisition_ = acquisition::makeAcquisition(params_.acquisition, params_.kappa, params_.seed);
-  const int capacity = params_.initial_readings + params_.readings_per_iteration * params_.iterations + 8;
-  cache_ = std::make_unique<PosteriorCache>(features_, strategy_->needsAcquisition(), capacity);
+  surrogate_ = std::make_unique<gp::ExactGpSurrogate>(makeRegressor(), features_,
+                                                      surrogateParamsOf(params_, strategy_->needsAcquisition()));
   agent_ = F.indexOf(start);
   if (agent_ < 0)
     agent_ = F.nearestIndex(start);
@@ -137,45 +135,12 @@ ReadingStatus JammerLocalizer::addReading(const world::Reading& r)
   if (!world_.feasibleSet().contains(c))
     ++counters_.outside_feasible;
   double scale = std::isnan(r.variance) ? 1.0 : std::max(1.0, r.variance / nominal_noise_);
-  if (params_.floor_noise && floor_ && r.rss_dbm <= *floor_ + params_.floor_band_db)
-    scale *= params_.floor_noise_factor;
+  if (params_.floor_noise)
+    scale *= gp::floorNoiseScale(r.rss_dbm, floor_,
+                                 gp::FloorNoiseParams{params_.floor_band_db, params_.floor_noise_factor});
   pending_.push_back(Pending{world_.featuresOf(c), r.rss_dbm, scale, c});
   ++counters_.accepted;
   return ReadingStatus::kAccepted;
-}
-
-void JammerLocalizer::fitAll(bool cold)
-{
-  const Eigen::Index n = static_cast<Eigen::Index>(y_all_.size());
-  Eigen::MatrixXd X(n, 3);
-  Eigen::VectorXd y(n), w(n);
-  for (Eigen::Index i = 0; i < n; ++i)
-  {
-    X.row(i) = x_all_[i];
-    y[i] = y_all_[i];
-    w[i] = scale_all_[i];
-  }
-  const Eigen::VectorXd previous = gp_.hyperparameters();
-  try
-  {
-    if (cold)
-      gp_ = makeRegressor();
-    gp_.fit(X, y, w);
-    const gp::FitResult res = cold ? fitter_.fit(gp_, params_.restarts, fit_rng_)
-                                   : warm_fitter_.fit(gp_, params_.warm_restarts, fit_rng_);
-    if (!res.optimized && n >= 2)
-      ++fit_failures_;
-  }
-  catch (const std::exception&)
-  {
-    // Logged through the counter; fall back to the last hyperparameters on the new data.
-    ++fit_failures_;
-    gp_ = makeRegressor();
-    if (previous.size() == gp_.numHyperparameters())
-      gp_.setHyperparameters(previous);
-    gp_.fit(X, y, w);
-  }
-  ++refits_;
 }
 
 bool JammerLocalizer::update()
@@ -192,9 +157,7 @@ bool JammerLocalizer::update()
     Xb.row(i) = p.features;
     yb[i] = p.y;
     wb[i] = p.scale;
-    x_all_.push_back(p.features);
     y_all_.push_back(p.y);
-    scale_all_.push_back(p.scale);
     cell_all_.push_back(p.cell);
     const int k = F.indexOf(p.cell);
     if (k >= 0)
@@ -204,32 +167,11 @@ bool JammerLocalizer::update()
   }
   pending_.clear();
 
-  const bool first = updates_ == 0;
-  const long n = static_cast<long>(y_all_.size());
-  const bool refit = first || updates_ - last_refit_update_ >= params_.refit_every ||
-                     (params_.refit_growth > 0.0 &&
-                      static_cast<double>(n) >= (1.0 + params_.refit_growth) * static_cast<double>(last_refit_n_));
-  auto t0 = Clock::now();
-  if (refit)
-  {
-    fitAll(first || params_.refit_cold);
-    last_refit_update_ = updates_;
-    last_refit_n_ = n;
-    times_.refit_ms = msSince(t0);
-    t0 = Clock::now();
-    cache_->rebuild(gp_);
-  }
-  else
-  {
-    gp_.addPoints(Xb, yb, wb);
-    times_.refit_ms = msSince(t0);
-    t0 = Clock::now();
-    cache_->append(gp_, Xb, yb, wb);
-  }
-  mean_ = cache_->mean();
-  variance_ = cache_->variance();
+  const gp::SurrogateUpdate u = surrogate_->update(Xb, yb, wb);
+  times_.refit_ms = u.fit_ms;
+  const auto t0 = Clock::now();
   computeEstimates();
-  times_.posterior_ms = msSince(t0);
+  times_.posterior_ms = u.posterior_ms + msSince(t0);
   ++updates_;
   return true;
 }
@@ -246,15 +188,17 @@ Estimate JammerLocalizer::cellEstimate(const world::Cell& c) const
 
 void JammerLocalizer::computeEstimates()
 {
+  const Eigen::VectorXd& mean = posteriorMean();
+  const Eigen::VectorXd& variance = posteriorVariance();
   const world::FeasibleSet& F = world_.feasibleSet();
   const world::GridGeometry& g = world_.geometry();
   Estimates e;
   if (best_reading_ >= 0)
     e.boe = cellEstimate(cell_all_[best_reading_]);
-  const int sme = meanArgmax(mean_);
+  const int sme = meanArgmax(mean);
   if (sme >= 0)
     e.sme = cellEstimate(F.cell(sme));
-  if (const auto th = gp_.theta())
+  if (const auto th = surrogate_->model().theta())
   {
     const double L = world_.featureLengthScale();
     e.theta.valid = true;
@@ -262,15 +206,15 @@ void JammerLocalizer::computeEstimates()
     e.theta.y = g.origin_y + L * (*th)[1];
     e.theta.cell = g.cellAt(e.theta.x, e.theta.y);
   }
-  if (variance_.size() == mean_.size() && sme >= 0)
+  if (variance.size() == mean.size() && sme >= 0)
   {
-    const Eigen::ArrayXd sigma = variance_.array().sqrt();
+    const Eigen::ArrayXd sigma = variance.array().sqrt();
     const double beta = params_.region_beta;
-    const double lcb_max = (mean_.array() - beta * sigma).maxCoeff();
+    const double lcb_max = (mean.array() - beta * sigma).maxCoeff();
     double radius = 0.0, max_sigma = 0.0;
-    for (Eigen::Index k = 0; k < mean_.size(); ++k)
+    for (Eigen::Index k = 0; k < mean.size(); ++k)
     {
-      if (mean_[k] + beta * sigma[k] < lcb_max)
+      if (mean[k] + beta * sigma[k] < lcb_max)
         continue;
       e.region.push_back(static_cast<int>(k));
       const world::Cell& c = F.cell(static_cast<std::size_t>(k));
@@ -296,10 +240,12 @@ void JammerLocalizer::computeEstimates()
 
 int JammerLocalizer::localTarget(double best_y) const
 {
+  const Eigen::VectorXd& mean = posteriorMean();
+  const Eigen::VectorXd& variance = posteriorVariance();
   const world::FeasibleSet& F = world_.feasibleSet();
   const world::GridGeometry& g = world_.geometry();
   const Estimate& sme = estimates_.sme;
-  if (!sme.valid || best_reading_ < 0 || variance_.size() != mean_.size())
+  if (!sme.valid || best_reading_ < 0 || variance.size() != mean.size())
     return -1;
   // Only when the peak is within one iteration's budget of the agent: interleaving a far local target with far
   // global ones makes the budget-cut paths oscillate between the two and measure neither.
@@ -318,7 +264,7 @@ int JammerLocalizer::localTarget(double best_y) const
       if (k < 0 || k == agent_ || visits_[k] > 0)
         continue;
       // Only where the surrogate still allows a reading above the best one.
-      if (mean_[k] + params_.kappa * std::sqrt(std::max(variance_[k], 0.0)) <= best_y)
+      if (mean[k] + params_.kappa * std::sqrt(std::max(variance[k], 0.0)) <= best_y)
         continue;
       if (best < 0 || acquisition_map_[k] > acquisition_map_[best])
         best = k;
@@ -328,6 +274,8 @@ int JammerLocalizer::localTarget(double best_y) const
 
 StepResult JammerLocalizer::plan()
 {
+  const Eigen::VectorXd& mean = posteriorMean();
+  const Eigen::VectorXd& variance = posteriorVariance();
   const world::FeasibleSet& F = world_.feasibleSet();
   StepResult out;
   planning::StrategyRequest request;
@@ -341,7 +289,7 @@ StepResult JammerLocalizer::plan()
   last_plan_best_y_ = best_y;
   if (strategy_->needsAcquisition())
   {
-    acquisition_map_ = acquisition_->evaluate(gp_, features_, mean_, variance_);
+    acquisition_map_ = acquisition_->evaluate(surrogate_->model(), features_, mean, variance);
     // Keep the planner's input finite: a non-finite value becomes the least attractive one.
     double lowest = 0.0;
     bool any = false;
@@ -365,7 +313,7 @@ StepResult JammerLocalizer::plan()
       // Exploitation: the highest-mean unmeasured cell of the small credible region (else its best acquisition).
       int best = -1;
       for (int k : e.region)
-        if (k != agent_ && visits_[k] == 0 && (best < 0 || mean_[k] > mean_[best]))
+        if (k != agent_ && visits_[k] == 0 && (best < 0 || mean[k] > mean[best]))
           best = k;
       if (best < 0)
         for (int k : e.region)

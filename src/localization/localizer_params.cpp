@@ -66,6 +66,19 @@ LocalizerParams profileByName(const std::string& name)
   throw std::invalid_argument("unknown profile '" + name + "' (known: best, paper)");
 }
 
+gp::RefitParams refitParams(const LocalizerParams& p)
+{
+  gp::RefitParams r;
+  r.refit_every = p.refit_every;
+  r.refit_growth = p.refit_growth;
+  r.refit_cold = p.refit_cold;
+  r.restarts = p.restarts;
+  r.warm_restarts = p.warm_restarts;
+  r.max_fit_iterations = p.max_fit_iterations;
+  r.warm_max_fit_iterations = p.warm_max_fit_iterations;
+  return r;
+}
+
 namespace
 {
 void require(bool ok, const std::string& what)
@@ -88,10 +101,14 @@ void validate(const LocalizerParams& p)
           "need lambda_len > lambda_info >= 0");
   require(p.connectivity == 4 || p.connectivity == 8, "connectivity must be 4 or 8");
   require(p.floor_band_db >= 0.0 && p.floor_noise_factor >= 1.0, "floor_band_db >= 0, floor_noise_factor >= 1");
-  require(p.restarts >= 0 && p.warm_restarts >= 0, "restarts must be >= 0");
-  require(p.refit_every >= 1, "refit_every must be >= 1");
-  require(p.refit_growth >= 0.0 && std::isfinite(p.refit_growth), "refit_growth must be finite and >= 0");
-  require(p.max_fit_iterations >= 1 && p.warm_max_fit_iterations >= 1, "max_fit_iterations must be >= 1");
+  try
+  {
+    gp::RefitPolicy::validate(refitParams(p));
+  }
+  catch (const std::invalid_argument& e)
+  {
+    require(false, e.what());
+  }
   require(p.exploit_radius_m >= 0.0 && p.region_beta >= 0.0, "exploit_radius_m, region_beta must be >= 0");
   require(p.local_every >= 0 && std::isfinite(p.local_radius_m) && p.local_radius_m >= 0.0 && p.local_patience >= 0,
           "local_every >= 0, local_radius_m finite and >= 0, local_patience >= 0");

@@ -22,7 +22,7 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 
-#include "active_jammer_localization/acquisition/acquisition_function.h"
+#include "active_jammer_localization/acquisition/ucb_acquisition.h"
 #include "active_jammer_localization/field/field_map.h"
 #include "active_jammer_localization/gp/gp_regressor.h"
 #include "active_jammer_localization/gp/hyperparameter_fitter.h"

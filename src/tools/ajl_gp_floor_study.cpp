@@ -18,11 +18,11 @@
 #include <string>
 #include <vector>
 
-#include "active_jammer_localization/acquisition/normalization.h"
 #include "active_jammer_localization/gp/floor_readings.h"
 #include "active_jammer_localization/gp/hyperparameter_fitter.h"
 #include "active_jammer_localization/gp/log_distance_mean.h"
 #include "active_jammer_localization/gp/two_scale_se_kernel.h"
+#include "active_jammer_localization/localization/metrics.h"
 
 namespace gp = active_jammer_localization::gp;
 
@@ -134,7 +134,7 @@ int main(int argc, char** argv)
       const Eigen::ArrayXd err = (mu - truth).array();
       rmse[v].push_back(std::sqrt(err.square().mean()));
       rmse_above[v].push_back(std::sqrt(above.select(err.square(), 0.0).sum() / std::max<long>(1, above.count())));
-      const Eigen::Index k = active_jammer_localization::acquisition::argmax(mu);
+      const int k = active_jammer_localization::localization::meanArgmax(mu);  // the SME estimate's argmax
       argmax_err[v].push_back(L * (F.row(k).head<2>().transpose() - jammer).norm());
       if (model.theta())
       {

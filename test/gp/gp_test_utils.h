@@ -62,6 +62,21 @@ inline Eigen::MatrixXd randomRows(int n, int d, std::mt19937& rng)
   return X;
 }
 
+/** @brief rows x cols entries uniform in [-1, 1] (a seeded Eigen::MatrixXd::Random, which uses rand()). */
+inline Eigen::MatrixXd uniformMatrix(int rows, int cols, std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::MatrixXd M(rows, cols);
+  for (int j = 0; j < cols; ++j)
+  {
+    for (int i = 0; i < rows; ++i)
+    {
+      M(i, j) = u(rng);
+    }
+  }
+  return M;
+}
+
 /** @brief A smooth test field in dBm. */
 inline Eigen::VectorXd smoothField(const Eigen::MatrixXd& X)
 {

@@ -3,19 +3,22 @@
 #include <gtest/gtest.h>
 
 #include "../../src/gp/dense_kernels.h"
+#include "gp_test_utils.h"
 
 using namespace active_jammer_localization::gp::detail;
+using ajl_gp_test::uniformMatrix;
 
 TEST(DenseKernels, MultiplyMatchesEigenForEveryShapeAndRemainder)
 {
+  std::mt19937 rng(1);
   for (int n : {1, 7, 8, 13, 64, 203})
   {
     for (int m : {1, 3, 4, 9, 130})
     {
-      Eigen::MatrixXd Lo = Eigen::MatrixXd::Random(n, n).triangularView<Eigen::Lower>();
+      Eigen::MatrixXd Lo = uniformMatrix(n, n, rng).triangularView<Eigen::Lower>();
       Eigen::MatrixXd Up = Lo.transpose();
-      Eigen::MatrixXd D = Eigen::MatrixXd::Random(n, n);
-      Eigen::MatrixXd B = Eigen::MatrixXd::Random(n, m);
+      Eigen::MatrixXd D = uniformMatrix(n, n, rng);
+      Eigen::MatrixXd B = uniformMatrix(n, m, rng);
       Eigen::MatrixXd C;
       multiply(Lo, Shape::kLower, B, C);
       EXPECT_LT((C - Lo * B).cwiseAbs().maxCoeff(), 1e-12 * n) << n << "x" << m;
@@ -31,9 +34,10 @@ TEST(DenseKernels, MultiplyMatchesEigenForEveryShapeAndRemainder)
 
 TEST(DenseKernels, LowerInverse)
 {
+  std::mt19937 rng(2);
   for (int n : {5, 64, 65, 200, 301})
   {
-    Eigen::MatrixXd L = Eigen::MatrixXd::Random(n, n).triangularView<Eigen::Lower>();
+    Eigen::MatrixXd L = uniformMatrix(n, n, rng).triangularView<Eigen::Lower>();
     L.diagonal().array() = L.diagonal().array().abs() + 2.0;
     const Eigen::MatrixXd Li = lowerInverse(L);
     EXPECT_LT((Li * L - Eigen::MatrixXd::Identity(n, n)).cwiseAbs().maxCoeff(), 1e-10) << n;
@@ -43,9 +47,11 @@ TEST(DenseKernels, LowerInverse)
 
 TEST(DenseKernels, SeCrossMatchesEigenExp)
 {
+  constexpr double kEps = 2.220446049250313e-16;
+  std::mt19937 rng(3);
   for (int d : {1, 2, 3})
   {
-    Eigen::MatrixXd A = Eigen::MatrixXd::Random(37, d), B = Eigen::MatrixXd::Random(11, d) * 3.0;
+    Eigen::MatrixXd A = uniformMatrix(37, d, rng), B = uniformMatrix(11, d, rng) * 3.0;
     Eigen::VectorXd l = Eigen::VectorXd::LinSpaced(d, 0.02, 0.7);
     Eigen::MatrixXd out = Eigen::MatrixXd::Constant(37, 11, 0.25);
     if (!addSeCross(A, B, l, 1.7, out))
@@ -56,9 +62,18 @@ TEST(DenseKernels, SeCrossMatchesEigenExp)
     {
       for (int j = 0; j < 11; ++j)
       {
-        const double r = ((A.row(i) - B.row(j)).array() / l.transpose().array()).square().sum();
-        const double ref = 0.25 + 1.7 * std::exp(-0.5 * r);
-        EXPECT_NEAR(out(i, j), ref, 2e-15 * std::abs(ref) + 1e-300) << d << " " << r;
+        // The exp itself is ~1 ulp; each scaled difference u = (a - b) / l carries the rounding of |a| / l + |b| / l,
+        // which reaches r as 2 |u| times that and exp(-r / 2) as half of it.
+        double r = 0.0, input = 0.0;
+        for (int k = 0; k < d; ++k)
+        {
+          const double u = (A(i, k) - B(j, k)) / l(k);
+          r += u * u;
+          input += std::abs(u) * (std::abs(A(i, k)) + std::abs(B(j, k))) / l(k);
+        }
+        const double e = 1.7 * std::exp(-0.5 * r);
+        const double ref = 0.25 + e;
+        EXPECT_NEAR(out(i, j), ref, 4.0 * kEps * std::abs(ref) + 2.0 * kEps * e * input) << d << " " << r;
       }
     }
   }

@@ -22,3 +22,13 @@ TEST(FloorReadings, MaskAndNoiseScale)
   EXPECT_EQ(w(3), 1.0);
   EXPECT_TRUE(floorNoiseScale(y, std::nullopt, p).isOnes());
 }
+
+TEST(FloorReadings, OneReadingAtTheBandEdge)
+{
+  FloorNoiseParams p;  // band 3.2 dB, factor 10
+  EXPECT_TRUE(isFloorReading(-110.0 + p.band_db, -110.0, p));  // exactly floor + band
+  EXPECT_FALSE(isFloorReading(-106.7, -110.0, p));
+  EXPECT_FALSE(isFloorReading(-200.0, std::nullopt, p));
+  EXPECT_EQ(floorNoiseScale(-110.0, -110.0, p), 10.0);
+  EXPECT_EQ(floorNoiseScale(-90.0, -110.0, p), 1.0);
+}

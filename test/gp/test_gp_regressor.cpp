@@ -4,11 +4,13 @@
 
 #include <limits>
 
+#include "active_jammer_localization/gp/constant_mean.h"
 #include "active_jammer_localization/gp/gp_regressor.h"
 #include "active_jammer_localization/gp/log_distance_mean.h"
 #include "active_jammer_localization/gp/matern52_kernel.h"
 #include "active_jammer_localization/gp/se_ard_kernel.h"
 #include "active_jammer_localization/gp/two_scale_se_kernel.h"
+#include "active_jammer_localization/gp/zero_mean.h"
 #include "gp_test_utils.h"
 
 using namespace active_jammer_localization::gp;
@@ -185,7 +187,7 @@ TEST(GpRegressor, IncrementalUpdateEqualsFullRefit)
   }
   ASSERT_EQ(model.size(), 45);
   GpRegressor full(model);
-  full.refactorize();
+  full.setHyperparameters(full.hyperparameters());  // a full factorisation, same data and scaling
   const Eigen::MatrixXd Q = ajl_gp_test::randomRows(500, 3, rng);
   Eigen::VectorXd m1, v1, m2, v2;
   model.predict(Q, m1, v1);

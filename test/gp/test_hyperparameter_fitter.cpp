@@ -51,7 +51,7 @@ TEST(HyperparameterFitter, RecoversKnownHyperparametersFromGpDrawnData)
   EXPECT_NEAR(h(3), std::log(0.8), 0.5);
   const double s2 = model.scaling().scale * model.scaling().scale;
   EXPECT_NEAR(std::log(std::exp(h(0)) * s2), std::log(25.0), 0.7);
-  EXPECT_NEAR(std::log(model.noiseVarianceDb2()), std::log(0.5), 0.4);
+  EXPECT_NEAR(std::log(model.noiseVariance() * s2), std::log(0.5), 0.4);
 }
 
 TEST(HyperparameterFitter, SameSeedSameResultAndRestartsNeverHurt)

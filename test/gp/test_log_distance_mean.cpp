@@ -52,9 +52,7 @@ TEST(LogDistanceMean, ValueAndGradient)
   }
   EXPECT_EQ(G(0, 0), 0.0);  // flat inside d0
   EXPECT_THROW(m.setParams(Eigen::VectorXd::Zero(3)), std::invalid_argument);
-  const Eigen::Vector2d t = m.thetaMetres(100.0, -50.0);
-  EXPECT_NEAR(t(0), 100.0 + 0.4 * kAreaM, 1e-12);
-  EXPECT_NEAR(t(1), -50.0 + 0.6 * kAreaM, 1e-12);
+  EXPECT_EQ(m.theta(), Eigen::Vector2d(0.4, 0.6));
 }
 
 TEST(LogDistanceMean, RecoversSourceFromNoiselessDataWithRandomFloor)

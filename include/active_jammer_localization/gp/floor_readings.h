@@ -26,7 +26,13 @@ struct FloorNoiseParams
 Eigen::Array<bool, Eigen::Dynamic, 1> floorMask(const Eigen::VectorXd& y, std::optional<double> floor_dbm,
                                                  const FloorNoiseParams& params = FloorNoiseParams());
 
-/** @brief Per-reading noise scales for GpRegressor: 1, or params.noise_factor for floor readings. */
+/** @brief true when y <= floor + band [dBm] (false without a floor). */
+bool isFloorReading(double y, std::optional<double> floor_dbm, const FloorNoiseParams& params = FloorNoiseParams());
+
+/** @brief Noise scale of one reading y [dBm]: params.noise_factor for a floor reading, else 1. */
+double floorNoiseScale(double y, std::optional<double> floor_dbm, const FloorNoiseParams& params = FloorNoiseParams());
+
+/** @brief Per-reading noise scales for GpRegressor: floorNoiseScale() of every reading. */
 Eigen::VectorXd floorNoiseScale(const Eigen::VectorXd& y, std::optional<double> floor_dbm,
                                 const FloorNoiseParams& params = FloorNoiseParams());
 

@@ -2,7 +2,6 @@
 #ifndef ACTIVE_JAMMER_LOCALIZATION_GP_GP_REGRESSOR_H
 #define ACTIVE_JAMMER_LOCALIZATION_GP_GP_REGRESSOR_H
 
-#include <cstdint>
 #include <optional>
 #include <random>
 #include <string>
@@ -86,9 +85,6 @@ public:
   void addPoints(const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
                  const Eigen::VectorXd& noise_scale = Eigen::VectorXd());
 
-  /** @brief Rebuild the factor from scratch (same data, hyperparameters and scaling). */
-  void refactorize();
-
   /**
    * @brief Posterior mean [dBm] and variance [dB^2] of the latent field f (without observation noise
    *        unless include_noise) at every query row. Without data: the prior.
@@ -124,12 +120,9 @@ public:
 
   const Kernel& kernel() const { return *kernel_; }
   const MeanFunction& meanFunction() const { return *mean_; }
-  /** @brief Mutable access (e.g. LogDistanceMean::setCandidatePoints); call refactorize() after changing params. */
-  MeanFunction& mutableMeanFunction() { return *mean_; }
   const GpParams& params() const { return params_; }
-  /** @brief s_n^2 in standardised units, and in dB^2 (times scale^2). */
+  /** @brief s_n^2 in standardised units (times scale^2 for dB^2). */
   double noiseVariance() const { return noise_variance_; }
-  double noiseVarianceDb2() const { return noise_variance_ * scaling_.scale * scaling_.scale; }
   const TargetScaling& scaling() const { return scaling_; }
 
   Eigen::Index size() const { return X_.rows(); }
@@ -140,15 +133,6 @@ public:
   double bestObserved() const;
 
   const FactorStatus& factorStatus() const { return factor_status_; }
-  /** @brief Lower Cholesky factor L of K + noise (n x n). */
-  const Eigen::MatrixXd& choleskyFactor() const { return L_; }
-  /** @brief L^-1 (r - m): the whitened standardised residual; its first entries do not change in addPoints(). */
-  const Eigen::VectorXd& whitenedResidual() const { return v_; }
-  /**
-   * @brief Incremented by every full factorisation (fit, setHyperparameters, refactorize, fallbacks), not by an
-   *        incremental addPoints(): caches of query-set quantities (PosteriorCache) extend themselves while it stays.
-   */
-  std::uint64_t factorVersion() const { return factor_version_; }
   const DataStatus& dataStatus() const { return data_status_; }
 
   /** @brief The physics mean's source estimate (normalised px, py), if the mean is a LogDistanceMean. */
@@ -160,9 +144,9 @@ private:
   void countDuplicates(const Eigen::MatrixXd& Xnew, Eigen::Index existing);
   void applyHyperparameters(const Eigen::VectorXd& h);
   Eigen::VectorXd noiseDiagonal(const Eigen::VectorXd& w) const;
+  /** @brief y_std - m(X) over the data, with the current scaling and mean parameters. */
+  Eigen::VectorXd standardizedResidual() const;
   void condition();
-  /** @brief Factorise A in place into its lower Cholesky factor with jitter escalation; returns the status. */
-  FactorStatus factorize(Eigen::MatrixXd& A) const;
 
   KernelPtr kernel_;
   MeanFunctionPtr mean_;
@@ -178,7 +162,6 @@ private:
   Eigen::MatrixXd L_inv_;         //!< L^-1 (lower), makes the batched variance a triangular matrix product
   Eigen::VectorXd alpha_;         //!< (K + D)^-1 (y_std - m)
   Eigen::VectorXd v_;             //!< L^-1 (y_std - m)
-  std::uint64_t factor_version_ = 0;
   double lml_ = 0.0;
   FactorStatus factor_status_;
   DataStatus data_status_;

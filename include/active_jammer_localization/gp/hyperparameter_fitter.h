@@ -12,22 +12,15 @@ namespace active_jammer_localization
 {
 namespace gp
 {
-/** @brief Settings of the LML maximisation and of the online update policy. Defaults in brackets. */
+/** @brief Settings of the LML maximisation (the optimiser only; when to refit is RefitPolicy's). Defaults in
+ *         brackets. */
 struct FitParams
 {
-  int restarts = 3;            //!< random restarts on top of the warm start, for a cold fit [3]
-  int warm_restarts = 1;       //!< random restarts of a periodic refit in the loop (SequentialGp) [1]
-  unsigned int seed = 1;       //!< seed of the restart generator [1]
+  int restarts = 3;            //!< random restarts on top of the warm start, for fit(gp) [3]
+  unsigned int seed = 1;       //!< seed of the restart generator of fit(gp) [1]
   int max_iterations = 100;    //!< L-BFGS-B iterations per start [100]
   double gradient_tolerance = 1e-5;  //!< projected-gradient tolerance, relative [1e-5]
-  int refit_every = 5;         //!< SequentialGp: re-optimise every k-th update, incremental in between [5]
   int min_points = 2;          //!< fewer readings: no optimisation (hyperparameters kept) [2]
-  /**
-   * SequentialGp: a periodic refit replaces the incrementally updated model only if it raises the LML of all
-   * readings (in dBm units, so different scalings compare) by at least this many nats; otherwise the old
-   * hyperparameters and scaling stay and query caches keep extending incrementally. -inf: always adopt. [1.0]
-   */
-  double min_lml_gain = 1.0;
 };
 
 struct FitResult

@@ -60,13 +60,8 @@ public:
   /** @brief Raw physics mean [dBm] at every row. */
   Eigen::VectorXd rawValue(const Eigen::MatrixXd& X) const;
 
-  /** @brief Source position in normalised coordinates (px, py). */
+  /** @brief Source position in normalised coordinates (px, py); metres = grid origin + L * theta. */
   Eigen::Vector2d theta() const { return theta_; }
-  /** @brief Source position in metres: origin + L * theta. */
-  Eigen::Vector2d thetaMetres(double origin_x, double origin_y) const;
-  double p0() const { return p0_; }
-  double gamma() const { return gamma_; }
-  const Params& config() const { return params_; }
 
   /** @brief Least-squares (P0, gamma) for a fixed theta, gamma clamped to its bounds. */
   Eigen::Vector2d fitAmplitude(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::Vector2d& theta) const;

@@ -9,22 +9,12 @@
 
 #include <Eigen/Dense>
 
+#include "active_jammer_localization/gp/target_scaling.h"
+
 namespace active_jammer_localization
 {
 namespace gp
 {
-/**
- * @brief Affine standardisation of the targets: y_std = (y - offset) / scale (scale > 0).
- *
- * GpRegressor sets offset = mean(y), scale = std(y) (population std, as scikit-learn's normalize_y)
- * at every full fit(); addPoints() keeps them fixed.
- */
-struct TargetScaling
-{
-  double offset = 0.0;  //!< [dBm]
-  double scale = 1.0;   //!< [dB]
-};
-
 /**
  * @brief Prior mean of the GP, expressed in standardised target units.
  *
@@ -66,42 +56,6 @@ public:
 };
 
 using MeanFunctionPtr = std::unique_ptr<MeanFunction>;
-
-/** @brief m = 0 on standardised targets (the paper): the prior mean is the sample mean of y. */
-class ZeroMean : public MeanFunction
-{
-public:
-  std::unique_ptr<MeanFunction> clone() const override { return std::make_unique<ZeroMean>(*this); }
-  std::string name() const override { return "zero"; }
-  int numParams() const override { return 0; }
-  Eigen::VectorXd params() const override { return Eigen::VectorXd(); }
-  void setParams(const Eigen::VectorXd& params) override;
-  Eigen::VectorXd lowerBounds() const override { return Eigen::VectorXd(); }
-  Eigen::VectorXd upperBounds() const override { return Eigen::VectorXd(); }
-  std::vector<std::string> paramNames() const override { return {}; }
-  Eigen::VectorXd value(const Eigen::MatrixXd& X, const TargetScaling& scaling) const override;
-  Eigen::MatrixXd gradient(const Eigen::MatrixXd& X, const TargetScaling& scaling) const override;
-};
-
-/** @brief m = c, c in standardised units (bounds [-3, 3] by default), fitted by LML. */
-class ConstantMean : public MeanFunction
-{
-public:
-  explicit ConstantMean(double c = 0.0, double lower = -3.0, double upper = 3.0);
-  std::unique_ptr<MeanFunction> clone() const override { return std::make_unique<ConstantMean>(*this); }
-  std::string name() const override { return "constant"; }
-  int numParams() const override { return 1; }
-  Eigen::VectorXd params() const override;
-  void setParams(const Eigen::VectorXd& params) override;
-  Eigen::VectorXd lowerBounds() const override;
-  Eigen::VectorXd upperBounds() const override;
-  std::vector<std::string> paramNames() const override { return {"c"}; }
-  Eigen::VectorXd value(const Eigen::MatrixXd& X, const TargetScaling& scaling) const override;
-  Eigen::MatrixXd gradient(const Eigen::MatrixXd& X, const TargetScaling& scaling) const override;
-
-private:
-  double c_, lower_, upper_;
-};
 
 }  // namespace gp
 }  // namespace active_jammer_localization

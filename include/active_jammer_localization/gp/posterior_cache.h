@@ -2,8 +2,6 @@
 #ifndef ACTIVE_JAMMER_LOCALIZATION_GP_POSTERIOR_CACHE_H
 #define ACTIVE_JAMMER_LOCALIZATION_GP_POSTERIOR_CACHE_H
 
-#include <cstdint>
-
 #include <Eigen/Dense>
 
 #include "active_jammer_localization/gp/gp_regressor.h"
@@ -13,45 +11,75 @@ namespace active_jammer_localization
 namespace gp
 {
 /**
- * @brief Posterior mean and variance over a fixed query set (all of F) kept up to date as the GP grows.
+ * @brief Exact GP posterior over a fixed query set (every cell of F), kept up to date by rank-b updates between
+ *        hyperparameter refits.
  *
- * Stores W = K(Q, X) L^-T (|Q| x n doubles: 30k x 200 = 48 MB, with spare columns). After
- * GpRegressor::addPoints() (same factorVersion(), more rows) only the new columns of W and the mean/variance
- * increments are computed, O(|Q| n b) for b new readings, instead of
- * the O(|Q| n^2) full predict; after any full factorisation (refit, new hyperparameters) everything is
- * recomputed. The results equal GpRegressor::predict() to rounding.
+ * rebuild() conditions on the regressor's data, hyperparameters and scaling (O(n^3 + |Q| n^2) with variance,
+ * O(n^3 + |Q| n) mean-only). append() takes the readings the regressor gained since (GpRegressor::addPoints(),
+ * everything else fixed): the cache's Cholesky factor grows by b rows and the mean and variance over Q change by an
+ * O(|Q| n b) update (mean-only: O(|Q| n)), instead of a full prediction. The numbers equal GpRegressor::predict() on
+ * the same data (the noise term is s_n^2 w_i + alpha, as there) to single precision.
+ *
+ * With variance: V = L^-1 K(X, Q) (n x |Q|), mean = m(Q) + V^T L^-1 r, var = k(Q, Q) - colsum(V .* V).
+ * Mean-only: K(X, Q) is cached and mean = m(Q) + K(Q, X) (K + D)^-1 r.
  */
 class PosteriorCache
 {
 public:
-  /** @param[in] query the query rows (|Q| x d), e.g. WorldModel::gpFeatures() */
-  explicit PosteriorCache(Eigen::MatrixXd query);
+  /**
+   * @param[in] query |Q| x d feature rows (WorldModel::gpFeatures())
+   * @param[in] with_variance also maintain the variance (needed by the acquisition)
+   * @param[in] capacity readings expected (storage is reserved once; more is allowed, it grows)
+   */
+  PosteriorCache(Eigen::MatrixXd query, bool with_variance, int capacity);
 
-  /** @brief Bring mean() and variance() up to date with gp; returns true if the update was incremental. */
-  bool update(const GpRegressor& gp);
+  /**
+   * @brief Condition on gp's data, hyperparameters and scaling from scratch.
+   * @throw std::invalid_argument when the query rows do not have the kernel's dimension
+   */
+  void rebuild(const GpRegressor& gp);
+  /**
+   * @brief Condition on the rows gp gained since the last rebuild()/append() (gp.size() - size() of them).
+   * @throw std::logic_error when gp's hyperparameters or scaling changed since rebuild(), or it lost rows
+   */
+  void append(const GpRegressor& gp);
 
-  const Eigen::VectorXd& mean() const { return mean_; }          //!< [dBm], query order
-  const Eigen::VectorXd& variance() const { return variance_; }  //!< latent variance [dB^2], query order
+  /** @brief Posterior mean of the latent field over Q [dBm], query order. */
+  const Eigen::VectorXd& mean() const { return mean_; }
+  /** @brief Posterior variance over Q [dB^2] (>= 0), query order; empty when built without variance. */
+  const Eigen::VectorXd& variance() const { return variance_; }
   const Eigen::MatrixXd& query() const { return query_; }
-  long fullUpdates() const { return full_updates_; }
-  long incrementalUpdates() const { return incremental_updates_; }
+  bool withVariance() const { return with_variance_; }
+  /** @brief Readings conditioned on. */
+  Eigen::Index size() const { return n_; }
+  long rebuilds() const { return rebuilds_; }  //!< rebuild() calls
+  long appends() const { return appends_; }    //!< append() calls that added readings
 
 private:
-  void full(const GpRegressor& gp);
-  void extend(const GpRegressor& gp, Eigen::Index n_old);
-  void finish(const GpRegressor& gp);
+  void ensureCapacity(Eigen::Index n);
+  /** @brief mean_ and variance_ in dBm units from the standardised state. */
+  void finish();
 
   Eigen::MatrixXd query_;
-  Eigen::MatrixXd W_;          //!< |Q| x capacity; the first rows_ columns are K(Q, X) L^-T
-  Eigen::VectorXd prior_var_;  //!< k(q, q), standardised units
-  Eigen::VectorXd prior_mean_; //!< m(q), standardised units
-  Eigen::VectorXd explained_;  //!< row squared norms of W
-  Eigen::VectorXd mu_;         //!< standardised posterior mean minus prior mean: W v
+  bool with_variance_;
+  Eigen::Index capacity_;
+  Eigen::Index n_ = 0;
+
+  TargetScaling scaling_;
+  Eigen::VectorXd hyperparameters_;  // of the last rebuild(): append() requires them unchanged
+  Eigen::MatrixXd L_;       // capacity x capacity, lower factor in the top-left n x n
+  Eigen::VectorXd a_;       // L^-1 r, r = standardised residuals y_std - m(x)
+  // capacity x |Q|: L^-1 K(X, Q) (variance) or K(X, Q) (mean-only). Single precision: it is the O(|Q| n^2) part,
+  // and float halves its time and memory; the variance error stays ~1e-6 of the prior variance.
+  Eigen::MatrixXf V_;
+  Eigen::MatrixXf Lf_;      // float copy of L for the big triangular solve
+  Eigen::VectorXd prior_mean_;  // m(Q), standardised
+  Eigen::VectorXd prior_var_;   // k(Q, Q), standardised
+  Eigen::VectorXd mean_std_;    // posterior mean, standardised (variance mode)
+  Eigen::VectorXd var_std_;     // posterior variance, standardised
   Eigen::VectorXd mean_, variance_;
-  std::uint64_t version_ = 0;
-  Eigen::Index rows_ = -1;
-  long full_updates_ = 0;
-  long incremental_updates_ = 0;
+  long rebuilds_ = 0;
+  long appends_ = 0;
 };
 
 }  // namespace gp

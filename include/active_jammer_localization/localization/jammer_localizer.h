@@ -14,9 +14,8 @@
 
 #include "active_jammer_localization/acquisition/acquisition_function.h"
 #include "active_jammer_localization/gp/gp_regressor.h"
-#include "active_jammer_localization/gp/hyperparameter_fitter.h"
+#include "active_jammer_localization/gp/surrogate.h"
 #include "active_jammer_localization/localization/localizer_params.h"
-#include "active_jammer_localization/localization/posterior_cache.h"
 #include "active_jammer_localization/planning/sampling_strategy.h"
 #include "active_jammer_localization/world/reading.h"
 #include "active_jammer_localization/world/world_model.h"
@@ -90,10 +89,10 @@ struct StepResult
  * @brief The BO loop of DESIGN.md over one world: readings D, agent cell, GP surrogate, acquisition over F, and a
  *        sampling strategy (A-UCB*, A-UCB* delta = inf, RM, RIS).
  *
- * Use: addReading() for D0 and for every new reading, update() to ingest them (cold fit the first time, then a
- * refit every refit_every-th update and rank-b posterior updates in between), estimates(), then plan() for the next
- * path and waypoints (the agent moves to the path's end). step() = update() + plan(). Not thread-safe; one instance
- * per trial. The world must outlive the localizer.
+ * Use: addReading() for D0 and for every new reading, update() to ingest them into the surrogate
+ * (gp::ExactGpSurrogate: refits as the gp::RefitPolicy of LocalizerParams decides, rank-b posterior updates in
+ * between), estimates(), then plan() for the next path and waypoints (the agent moves to the path's end).
+ * step() = update() + plan(). Not thread-safe; one instance per trial. The world must outlive the localizer.
  */
 class JammerLocalizer
 {
@@ -127,16 +126,19 @@ public:
    *         cell when not in F. The local exploitation step and the strategy plan from here. */
   void setAgentCell(const world::Cell& cell);
   int agentIndex() const { return agent_; }
-  /** @brief Posterior mean over F [dBm] and variance [dB^2] (variance empty for rm/ris, which do not need it). */
-  Eigen::VectorXd posteriorMean() const { return mean_; }
-  Eigen::VectorXd posteriorVariance() const { return variance_; }
+  /** @brief Posterior mean over F [dBm] and variance [dB^2] (variance empty for rm/ris, which do not need it; both
+   *         empty before the first update()). */
+  const Eigen::VectorXd& posteriorMean() const { return surrogate_->mean(); }
+  const Eigen::VectorXd& posteriorVariance() const { return surrogate_->variance(); }
   /** @brief Last acquisition map over F (empty before the first plan() or for rm/ris). */
   const Eigen::VectorXd& acquisitionMap() const { return acquisition_map_; }
-  const gp::GpRegressor& model() const { return gp_; }
+  const gp::GpRegressor& model() const { return surrogate_->model(); }
+  /** @brief The surrogate of the field over F (refit policy and its counters included). */
+  const gp::Surrogate& surrogate() const { return *surrogate_; }
   const LocalizerParams& params() const { return params_; }
   int updates() const { return updates_; }
-  int refits() const { return refits_; }
-  int fitFailures() const { return fit_failures_; }
+  int refits() const { return surrogate_->refitPolicy().refits(); }
+  int fitFailures() const { return surrogate_->refitPolicy().failures(); }
   /** @brief Readings in the model. */
   long readings() const { return static_cast<long>(y_all_.size()); }
 
@@ -149,8 +151,8 @@ private:
     world::Cell cell;
   };
 
+  /** @brief The unfitted regressor (two-scale kernel, the configured mean) every cold refit starts from. */
   gp::GpRegressor makeRegressor() const;
-  void fitAll(bool cold);
   void computeEstimates();
   /** @brief F index of the local exploitation target (LocalizerParams::local_every), -1 if none qualifies.
    *  @param[in] best_y the best reading so far [dBm] (plan() has it already) */
@@ -163,25 +165,19 @@ private:
   std::optional<double> floor_;
   double nominal_noise_ = 2.5;
 
-  gp::GpRegressor gp_;
-  Eigen::VectorXd initial_hyperparameters_;
-  gp::HyperparameterFitter fitter_;
-  gp::HyperparameterFitter warm_fitter_;
-  std::mt19937 fit_rng_;
   std::mt19937 strategy_rng_;
   acquisition::AcquisitionFunctionPtr acquisition_;
   planning::SamplingStrategyPtr strategy_;
-  std::unique_ptr<PosteriorCache> cache_;
+  gp::SurrogatePtr surrogate_;
 
   std::vector<Pending> pending_;
-  std::vector<double> y_all_, scale_all_;
-  std::vector<Eigen::RowVector3d> x_all_;
+  std::vector<double> y_all_;
   std::vector<world::Cell> cell_all_;
   std::vector<int> visits_;  // readings per F cell
   int best_reading_ = -1;
 
   int agent_ = 0;
-  Eigen::VectorXd mean_, variance_, acquisition_map_;
+  Eigen::VectorXd acquisition_map_;
   Estimates estimates_;
   std::deque<world::Cell> sme_history_;
   StageTimes times_;
@@ -191,10 +187,6 @@ private:
   int local_failures_ = 0;
   bool last_plan_local_ = false;
   double last_plan_best_y_ = -std::numeric_limits<double>::infinity();
-  int refits_ = 0;
-  int last_refit_update_ = 0;
-  long last_refit_n_ = 0;
-  int fit_failures_ = 0;
 };
 
 }  // namespace localization

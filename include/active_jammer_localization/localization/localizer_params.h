@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "active_jammer_localization/gp/refit_policy.h"
+
 namespace active_jammer_localization
 {
 namespace localization
@@ -57,6 +59,8 @@ struct LocalizerParams
   bool floor_noise = false;
   double floor_band_db = 3.2;       //!< [dB]
   double floor_noise_factor = 10.0; //!< [-]
+  // Refit policy: the fields of gp::RefitParams (same names, meaning and defaults, the paper's); refitParams()
+  // hands them to the surrogate's gp::RefitPolicy.
   int restarts = 3;                 //!< random restarts of a cold fit (D0, and every refit when refit_cold) [3]
   int warm_restarts = 1;            //!< random restarts of a warm refit (refit_cold = false) [1]
   int refit_every = 1;              //!< re-optimise hyperparameters at least every k-th update, incremental between [1 = paper]
@@ -110,6 +114,9 @@ LocalizerParams bestProfile();
 
 /** @brief "paper" or "best". @throw std::invalid_argument naming the value */
 LocalizerParams profileByName(const std::string& name);
+
+/** @brief The refit policy's settings among params (restarts, warm_restarts, refit_*, *max_fit_iterations). */
+gp::RefitParams refitParams(const LocalizerParams& params);
 
 /** @brief Check ranges. @throw std::invalid_argument naming the offending field */
 void validate(const LocalizerParams& params);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Kernel classes (SeArdKernel, TwoScaleSeKernel, Matern52Kernel): values, bounds, gradient contraction, features.
+// The Kernel interface, checked on every kernel: Gram matrix, gradient contraction, bounds, spectral features.
 #include <gtest/gtest.h>
 
 #include "active_jammer_localization/gp/matern52_kernel.h"
@@ -21,59 +21,11 @@ std::vector<std::unique_ptr<Kernel>> allKernels()
 }
 }  // namespace
 
-TEST(SeArdKernel, ClosedFormValue)
-{
-  SeArdKernel k(2, 2.0, 0.5);
-  Eigen::VectorXd p = k.logParams();
-  p(2) = std::log(2.0);  // second lengthscale 2
-  k.setLogParams(p);
-  Eigen::MatrixXd a(1, 2), b(1, 2);
-  a << 0.0, 0.0;
-  b << 0.5, 1.0;
-  // 2 exp(-0.5 (0.25/0.25 + 1/4))
-  EXPECT_NEAR(k.cross(a, b)(0, 0), 2.0 * std::exp(-0.5 * 1.25), 1e-14);
-  EXPECT_NEAR(k.diag(a)(0), 2.0, 0.0);
-}
-
-TEST(Matern52Kernel, ClosedFormValue)
-{
-  Matern52Kernel k(1, 1.5, 0.4);
-  Eigen::MatrixXd a(1, 1), b(1, 1);
-  a << 0.1;
-  b << 0.5;
-  const double r = 1.0, s5 = std::sqrt(5.0);
-  EXPECT_NEAR(k.cross(a, b)(0, 0), 1.5 * (1 + s5 * r + 5.0 / 3.0 * r * r) * std::exp(-s5 * r), 1e-14);
-}
-
-TEST(TwoScaleSeKernel, IsTheSumOfItsComponents)
-{
-  TwoScaleSeKernel k;
-  std::mt19937 rng(3);
-  const Eigen::MatrixXd A = ajl_gp_test::randomRows(7, 3, rng), B = ajl_gp_test::randomRows(5, 3, rng);
-  const Eigen::MatrixXd sum = k.longComponent().cross(A, B) + k.shortComponent().cross(A, B);
-  EXPECT_LT((k.cross(A, B) - sum).cwiseAbs().maxCoeff(), 1e-14);
-  EXPECT_EQ(k.numParams(), 8);
-  EXPECT_EQ(k.paramNames().size(), 8u);
-}
-
-TEST(TwoScaleSeKernel, ShortBoxStaysBelowLongBox)
-{
-  TwoScaleSeKernel k;
-  const Eigen::VectorXd lo = k.lowerBounds(), hi = k.upperBounds();
-  for (int d = 0; d < 3; ++d)
-  {
-    EXPECT_LE(hi(5 + d), lo(1 + d));  // max log short lengthscale <= min log long lengthscale
-  }
-  TwoScaleSeKernel::Params bad;
-  bad.short_bounds.lengthscale_max_all = 0.5;  // overlaps the long box [0.1, 10]
-  EXPECT_THROW(TwoScaleSeKernel{bad}, std::invalid_argument);
-}
-
 TEST(Kernel, GramMatchesCrossAndContractionMatchesFiniteDifferences)
 {
   std::mt19937 rng(5);
   const Eigen::MatrixXd X = ajl_gp_test::randomRows(9, 3, rng);
-  Eigen::MatrixXd W = Eigen::MatrixXd::Random(9, 9);
+  Eigen::MatrixXd W = ajl_gp_test::uniformMatrix(9, 9, rng);
   W = (W + W.transpose()).eval();
   for (auto& k : allKernels())
   {

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef ACTIVE_JAMMER_LOCALIZATION_GP_SURROGATE_H
+#define ACTIVE_JAMMER_LOCALIZATION_GP_SURROGATE_H
+
+#include <memory>
+
+#include <Eigen/Dense>
+
+#include "active_jammer_localization/gp/gp_regressor.h"
+#include "active_jammer_localization/gp/hyperparameter_fitter.h"
+#include "active_jammer_localization/gp/refit_policy.h"
+
+namespace active_jammer_localization
+{
+namespace gp
+{
+/** @brief Settings every surrogate takes. */
+struct SurrogateParams
+{
+  RefitParams refit;          //!< when to re-optimise the hyperparameters, and with how much effort
+  FitParams fit;              //!< optimiser settings (max_iterations is set per refit by the policy)
+  bool with_variance = true;  //!< maintain the posterior variance over the query set (the acquisition needs it)
+  int capacity = 256;         //!< readings expected (storage reserved once; more is allowed)
+};
+
+/** @brief What one Surrogate::update() did. */
+struct SurrogateUpdate
+{
+  RefitDecision decision;    //!< the refit policy's decision for this update
+  bool fit_failed = false;   //!< the refit failed (counted in RefitPolicy::failures(); old hyperparameters kept)
+  double fit_ms = 0.0;       //!< wall time of the refit, or of the regressor's incremental update [ms]
+  double posterior_ms = 0.0; //!< wall time of the posterior over the query set [ms]
+};
+
+/**
+ * @brief The GP surrogate of the field with its posterior over a fixed query set (the cells of F): what the BO loop
+ *        talks to. update() takes a batch of readings and brings mean() and variance() over the query rows up to
+ *        date, refitting the hyperparameters when the RefitPolicy says so.
+ *
+ * ExactGpSurrogate is the exact GP. A bounded-cost variant (readings merged per cell, a sparse GP above a size)
+ * implements the same interface.
+ */
+class Surrogate
+{
+public:
+  virtual ~Surrogate() = default;
+
+  /**
+   * @brief Add b readings and update the posterior over the query set.
+   * @param[in] X b x d feature rows; y b readings [dBm]; noise_scale b noise scales w_i >= 1 (empty = all 1)
+   * @throw std::invalid_argument on inconsistent sizes or the wrong feature dimension
+   */
+  virtual SurrogateUpdate update(const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
+                                 const Eigen::VectorXd& noise_scale) = 0;
+
+  /** @brief Posterior mean of the latent field over the query rows [dBm] (empty before the first update()). */
+  virtual const Eigen::VectorXd& mean() const = 0;
+  /** @brief Posterior variance over the query rows [dB^2]; empty without SurrogateParams::with_variance. */
+  virtual const Eigen::VectorXd& variance() const = 0;
+  /** @brief The query rows (|Q| x d). */
+  virtual const Eigen::MatrixXd& query() const = 0;
+  /** @brief The regressor with the current hyperparameters (kernel, mean function, readings, posterior samples). */
+  virtual const GpRegressor& model() const = 0;
+  /** @brief Readings in the model. */
+  virtual Eigen::Index size() const = 0;
+  /** @brief The refit policy and its counters (updates, refits, failures). */
+  virtual const RefitPolicy& refitPolicy() const = 0;
+};
+
+using SurrogatePtr = std::unique_ptr<Surrogate>;
+
+}  // namespace gp
+}  // namespace active_jammer_localization
+
+#endif  // ACTIVE_JAMMER_LOCALIZATION_GP_SURROGATE_H
