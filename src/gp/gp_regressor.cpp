@@ -376,30 +376,27 @@ Eigen::VectorXd GpRegressor::hyperparameters() const
   return h;
 }
 
-Eigen::VectorXd GpRegressor::lowerBounds() const
+Eigen::VectorXd GpRegressor::bounds(bool upper) const
 {
   Eigen::VectorXd h(numHyperparameters());
   const int nk = kernel_->numParams();
-  h.head(nk) = kernel_->lowerBounds();
+  h.head(nk) = upper ? kernel_->upperBounds() : kernel_->lowerBounds();
   if (params_.fit_noise)
   {
-    h(nk) = std::log(params_.noise_min);
+    h(nk) = std::log(upper ? params_.noise_max : params_.noise_min);
   }
-  h.tail(mean_->numParams()) = mean_->lowerBounds();
+  h.tail(mean_->numParams()) = upper ? mean_->upperBounds() : mean_->lowerBounds();
   return h;
+}
+
+Eigen::VectorXd GpRegressor::lowerBounds() const
+{
+  return bounds(false);
 }
 
 Eigen::VectorXd GpRegressor::upperBounds() const
 {
-  Eigen::VectorXd h(numHyperparameters());
-  const int nk = kernel_->numParams();
-  h.head(nk) = kernel_->upperBounds();
-  if (params_.fit_noise)
-  {
-    h(nk) = std::log(params_.noise_max);
-  }
-  h.tail(mean_->numParams()) = mean_->upperBounds();
-  return h;
+  return bounds(true);
 }
 
 std::vector<std::string> GpRegressor::hyperparameterNames() const

@@ -12,24 +12,27 @@ namespace active_jammer_localization
 {
 namespace gp
 {
-ComponentBounds defaultLongBounds()
+namespace
+{
+ComponentBounds box(double variance_min, double variance_max, double lengthscale_min, double lengthscale_max)
 {
   ComponentBounds b;
-  b.variance_min = 1e-2;
-  b.variance_max = 1e2;
-  b.lengthscale_min_all = 0.1;
-  b.lengthscale_max_all = 10.0;
+  b.variance_min = variance_min;
+  b.variance_max = variance_max;
+  b.lengthscale_min_all = lengthscale_min;
+  b.lengthscale_max_all = lengthscale_max;
   return b;
+}
+}  // namespace
+
+ComponentBounds defaultLongBounds()
+{
+  return box(1e-2, 1e2, 0.1, 10.0);
 }
 
 ComponentBounds defaultShortBounds()
 {
-  ComponentBounds b;
-  b.variance_min = 1e-3;
-  b.variance_max = 1e1;
-  b.lengthscale_min_all = 0.005;
-  b.lengthscale_max_all = 0.1;
-  return b;
+  return box(1e-3, 1e1, 0.005, 0.1);
 }
 
 TwoScaleSeKernel::TwoScaleSeKernel(const Params& params)

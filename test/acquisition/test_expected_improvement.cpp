@@ -1,7 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <cmath>
-#include <limits>
-#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -28,17 +26,4 @@ TEST(ExpectedImprovement, MatchesClosedFormAndLimits)
   EXPECT_GT(e(1), 0.0);
   EXPECT_LT(e(1), 0.01);
   EXPECT_NEAR(e(2), 2.0, 1e-12);  // sigma = 0: the plain improvement
-}
-
-TEST(ExpectedImprovement, XiRaisesTheIncumbent)
-{
-  Eigen::MatrixXd Q;
-  const gp::GpRegressor model = fittedGp(Q);
-  const double best = model.bestObserved();
-  Eigen::VectorXd mean(1), var(1);
-  mean << best + 3.0;
-  var << 0.0;
-  EXPECT_NEAR(acquisition::ExpectedImprovement(1.0).evaluate(model, Q.topRows(1), mean, var)(0), 2.0, 1e-12);
-  EXPECT_THROW(acquisition::ExpectedImprovement{std::numeric_limits<double>::quiet_NaN()}, std::invalid_argument);
-  EXPECT_THROW(acquisition::ExpectedImprovement().evaluate(model, Q, mean, var), std::invalid_argument);
 }

@@ -1,7 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <cmath>
-#include <limits>
-#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -26,23 +24,4 @@ TEST(ProbabilityOfImprovement, MatchesClosedFormAndLimits)
   EXPECT_NEAR(p(1), 0.5 * std::erfc(3.0 / std::sqrt(2.0)), 1e-12);   // Phi(-3)
   EXPECT_EQ(p(2), 1.0);  // sigma = 0 above the incumbent
   EXPECT_EQ(p(3), 0.0);  // sigma = 0 below it
-}
-
-TEST(ProbabilityOfImprovement, XiRaisesTheIncumbentAndWithoutDataTheMeanIsIt)
-{
-  Eigen::MatrixXd Q;
-  const gp::GpRegressor model = fittedGp(Q);
-  Eigen::VectorXd mean(1), var(1);
-  mean << model.bestObserved() + 1.0;
-  var << 1.0;
-  EXPECT_NEAR(acquisition::ProbabilityOfImprovement(1.0).evaluate(model, Q.topRows(1), mean, var)(0), 0.5, 1e-12);
-  // No readings: the incumbent is the largest mean, reached by that row with probability 1/2.
-  const gp::GpRegressor empty;
-  Eigen::VectorXd m2(2), v2(2);
-  m2 << -70.0, -60.0;
-  v2 << 1.0, 4.0;
-  const Eigen::VectorXd p = acquisition::ProbabilityOfImprovement().evaluate(empty, Q.topRows(2), m2, v2);
-  EXPECT_NEAR(p(1), 0.5, 1e-12);
-  EXPECT_LT(p(0), 1e-6);
-  EXPECT_THROW(acquisition::ProbabilityOfImprovement{std::numeric_limits<double>::infinity()}, std::invalid_argument);
 }

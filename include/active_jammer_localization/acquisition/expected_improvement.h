@@ -2,29 +2,25 @@
 #ifndef ACTIVE_JAMMER_LOCALIZATION_ACQUISITION_EXPECTED_IMPROVEMENT_H
 #define ACTIVE_JAMMER_LOCALIZATION_ACQUISITION_EXPECTED_IMPROVEMENT_H
 
-#include "active_jammer_localization/acquisition/acquisition_function.h"
+#include "active_jammer_localization/acquisition/improvement_acquisition.h"
 
 namespace active_jammer_localization
 {
 namespace acquisition
 {
 /**
- * @brief Expected improvement over the incumbent y* = max reading + xi [dB]:
- *        EI = (mu - y*) Phi(z) + sigma phi(z), z = (mu - y*) / sigma; EI = max(mu - y*, 0) where sigma = 0.
- *        Without readings the incumbent is the largest mean.
+ * @brief Expected improvement [dB]: EI = d Phi(d / sigma) + sigma phi(d / sigma), EI = max(d, 0) where sigma = 0
+ *        (d = mu - y*, see ImprovementAcquisition).
  */
-class ExpectedImprovement : public AcquisitionFunction
+class ExpectedImprovement : public ImprovementAcquisition
 {
 public:
   /** @throw std::invalid_argument on a non-finite xi */
-  explicit ExpectedImprovement(double xi_db = 0.0);
+  explicit ExpectedImprovement(double xi_db = 0.0) : ImprovementAcquisition(xi_db, "ExpectedImprovement") {}
   std::string name() const override { return "ei"; }
-  using AcquisitionFunction::evaluate;
-  Eigen::VectorXd evaluate(const gp::GpRegressor& gp, const Eigen::MatrixXd& query, const Eigen::VectorXd& mean,
-                           const Eigen::VectorXd& variance) override;
 
-private:
-  double xi_;
+protected:
+  double value(double d, double sigma) const override;
 };
 
 }  // namespace acquisition

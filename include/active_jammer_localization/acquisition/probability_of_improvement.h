@@ -2,28 +2,25 @@
 #ifndef ACTIVE_JAMMER_LOCALIZATION_ACQUISITION_PROBABILITY_OF_IMPROVEMENT_H
 #define ACTIVE_JAMMER_LOCALIZATION_ACQUISITION_PROBABILITY_OF_IMPROVEMENT_H
 
-#include "active_jammer_localization/acquisition/acquisition_function.h"
+#include "active_jammer_localization/acquisition/improvement_acquisition.h"
 
 namespace active_jammer_localization
 {
 namespace acquisition
 {
 /**
- * @brief Probability of improvement Phi((mu - y*) / sigma) over the incumbent y* = max reading + xi [dB]
- *        (sigma = 0: 1 where mu > y*, else 0). Without readings the incumbent is the largest mean.
+ * @brief Probability of improvement Phi(d / sigma) [-] (sigma = 0: 1 where d > 0, else 0), d = mu - y*
+ *        (see ImprovementAcquisition).
  */
-class ProbabilityOfImprovement : public AcquisitionFunction
+class ProbabilityOfImprovement : public ImprovementAcquisition
 {
 public:
   /** @throw std::invalid_argument on a non-finite xi */
-  explicit ProbabilityOfImprovement(double xi_db = 0.0);
+  explicit ProbabilityOfImprovement(double xi_db = 0.0) : ImprovementAcquisition(xi_db, "ProbabilityOfImprovement") {}
   std::string name() const override { return "pi"; }
-  using AcquisitionFunction::evaluate;
-  Eigen::VectorXd evaluate(const gp::GpRegressor& gp, const Eigen::MatrixXd& query, const Eigen::VectorXd& mean,
-                           const Eigen::VectorXd& variance) override;
 
-private:
-  double xi_;
+protected:
+  double value(double d, double sigma) const override;
 };
 
 }  // namespace acquisition

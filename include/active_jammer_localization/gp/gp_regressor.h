@@ -143,6 +143,8 @@ private:
                   Eigen::VectorXd& yo, Eigen::VectorXd& wo);
   void countDuplicates(const Eigen::MatrixXd& Xnew, Eigen::Index existing);
   void applyHyperparameters(const Eigen::VectorXd& h);
+  /** @brief The hyperparameter box: upper or lower ends (kernel, log noise, mean). */
+  Eigen::VectorXd bounds(bool upper) const;
   Eigen::VectorXd noiseDiagonal(const Eigen::VectorXd& w) const;
   /** @brief y_std - m(X) over the data, with the current scaling and mean parameters. */
   Eigen::VectorXd standardizedResidual() const;
