@@ -32,7 +32,7 @@ double msSince(Clock::time_point t0)
 gp::SurrogateParams surrogateParamsOf(const LocalizerParams& p, bool with_variance)
 {
   gp::SurrogateParams s;
-  s.refit = refitParams(p);
+  s.refit = static_cast<const gp::RefitParams&>(p);  // the refit fields of LocalizerParams
   s.fit.seed = p.seed * 2654435761u + 17u;
   s.with_variance = with_variance;
   s.capacity = p.initial_readings + p.readings_per_iteration * p.iterations + 8;

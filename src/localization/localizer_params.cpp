@@ -66,19 +66,6 @@ LocalizerParams profileByName(const std::string& name)
   throw std::invalid_argument("unknown profile '" + name + "' (known: best, paper)");
 }
 
-gp::RefitParams refitParams(const LocalizerParams& p)
-{
-  gp::RefitParams r;
-  r.refit_every = p.refit_every;
-  r.refit_growth = p.refit_growth;
-  r.refit_cold = p.refit_cold;
-  r.restarts = p.restarts;
-  r.warm_restarts = p.warm_restarts;
-  r.max_fit_iterations = p.max_fit_iterations;
-  r.warm_max_fit_iterations = p.warm_max_fit_iterations;
-  return r;
-}
-
 namespace
 {
 void require(bool ok, const std::string& what)
@@ -103,7 +90,7 @@ void validate(const LocalizerParams& p)
   require(p.floor_band_db >= 0.0 && p.floor_noise_factor >= 1.0, "floor_band_db >= 0, floor_noise_factor >= 1");
   try
   {
-    gp::RefitPolicy::validate(refitParams(p));
+    gp::RefitPolicy::validate(p);
   }
   catch (const std::invalid_argument& e)
   {

@@ -210,7 +210,7 @@ int main(int argc, char** argv)
       {
         o(profile);
       }
-      const gp::RefitParams refit = localization::refitParams(profile);
+      const gp::RefitParams refit = profile;  // the profile's refit fields
       gp::SurrogateParams sp;
       sp.refit = refit;
       sp.fit.seed = seed;

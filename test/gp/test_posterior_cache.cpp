@@ -62,7 +62,6 @@ TEST(PosteriorCache, RebuildMatchesRegressorPredict)
   mean_only.rebuild(gp);
   EXPECT_LT(relErr(mean_only.mean(), mu), 1e-4);
   EXPECT_EQ(mean_only.variance().size(), 0);
-  EXPECT_FALSE(mean_only.withVariance());
 }
 
 TEST(PosteriorCache, RankBUpdatesEqualAFullRebuild)

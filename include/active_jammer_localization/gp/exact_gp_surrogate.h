@@ -38,7 +38,6 @@ public:
 
   const Eigen::VectorXd& mean() const override { return cache_.mean(); }
   const Eigen::VectorXd& variance() const override { return cache_.variance(); }
-  const Eigen::MatrixXd& query() const override { return cache_.query(); }
   const GpRegressor& model() const override { return gp_; }
   Eigen::Index size() const override { return gp_.size(); }
   const RefitPolicy& refitPolicy() const override { return policy_; }

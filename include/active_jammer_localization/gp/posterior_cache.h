@@ -48,8 +48,6 @@ public:
   const Eigen::VectorXd& mean() const { return mean_; }
   /** @brief Posterior variance over Q [dB^2] (>= 0), query order; empty when built without variance. */
   const Eigen::VectorXd& variance() const { return variance_; }
-  const Eigen::MatrixXd& query() const { return query_; }
-  bool withVariance() const { return with_variance_; }
   /** @brief Readings conditioned on. */
   Eigen::Index size() const { return n_; }
   long rebuilds() const { return rebuilds_; }  //!< rebuild() calls

@@ -57,8 +57,6 @@ public:
   virtual const Eigen::VectorXd& mean() const = 0;
   /** @brief Posterior variance over the query rows [dB^2]; empty without SurrogateParams::with_variance. */
   virtual const Eigen::VectorXd& variance() const = 0;
-  /** @brief The query rows (|Q| x d). */
-  virtual const Eigen::MatrixXd& query() const = 0;
   /** @brief The regressor with the current hyperparameters (kernel, mean function, readings, posterior samples). */
   virtual const GpRegressor& model() const = 0;
   /** @brief Readings in the model. */

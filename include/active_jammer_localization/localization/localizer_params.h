@@ -29,7 +29,7 @@ const char* meanKindName(MeanKind kind);
  * 80 iterations, 3 restarts, zero mean, full refit every iteration. paperProfile() returns exactly these,
  * bestProfile() our default (see docs/LOCALIZATION.md for each change and its ablation).
  */
-struct LocalizerParams
+struct LocalizerParams : gp::RefitParams
 {
   // --- Data (paper Sec. 4) ---
   int initial_readings = 35;      //!< b0: crowdsourced readings in D0, cells uniform from F (distinct) [35]
@@ -59,20 +59,8 @@ struct LocalizerParams
   bool floor_noise = false;
   double floor_band_db = 3.2;       //!< [dB]
   double floor_noise_factor = 10.0; //!< [-]
-  // Refit policy: the fields of gp::RefitParams (same names, meaning and defaults, the paper's); refitParams()
-  // hands them to the surrogate's gp::RefitPolicy.
-  int restarts = 3;                 //!< random restarts of a cold fit (D0, and every refit when refit_cold) [3]
-  int warm_restarts = 1;            //!< random restarts of a warm refit (refit_cold = false) [1]
-  int refit_every = 1;              //!< re-optimise hyperparameters at least every k-th update, incremental between [1 = paper]
-  /** @brief Also refit as soon as the data grew by this fraction since the last refit (0 = off): hyperparameters
-   *         move most while n is small, so refits concentrate early. [0 = paper] */
-  double refit_growth = 0.0;
-  /** @brief true: every refit starts from the initial hyperparameters with `restarts` restarts (scikit-learn
-   *         refitting a fresh GaussianProcessRegressor, the paper); false: warm start from the last optimum. */
-  bool refit_cold = true;
-  int max_fit_iterations = 100;     //!< L-BFGS-B iterations per start of a cold fit [100]
-  /** @brief L-BFGS-B iterations per start of a warm refit (it starts next to the last optimum) [100 = paper] */
-  int warm_max_fit_iterations = 100;
+  // Refit policy: the inherited gp::RefitParams fields restarts, warm_restarts, refit_every, refit_growth,
+  // refit_cold, max_fit_iterations, warm_max_fit_iterations (defaults = the paper's), applied by gp::RefitPolicy.
 
   // --- Exploitation (ours) ---
   /** @brief When the credible region (cells whose UCB reaches the best LCB, beta = region_beta) fits in a disc of
@@ -114,9 +102,6 @@ LocalizerParams bestProfile();
 
 /** @brief "paper" or "best". @throw std::invalid_argument naming the value */
 LocalizerParams profileByName(const std::string& name);
-
-/** @brief The refit policy's settings among params (restarts, warm_restarts, refit_*, *max_fit_iterations). */
-gp::RefitParams refitParams(const LocalizerParams& params);
 
 /** @brief Check ranges. @throw std::invalid_argument naming the offending field */
 void validate(const LocalizerParams& params);
