@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "refit_step.h"
+
 namespace active_jammer_localization
 {
 namespace gp
@@ -46,12 +48,16 @@ SurrogateUpdate ExactGpSurrogate::update(const Eigen::MatrixXd& X, const Eigen::
   SurrogateUpdate u;
   if (X.rows() == 0)
     return u;
+  for (Eigen::Index i = 0; i < X.rows(); ++i)
+    if (!GpRegressor::validReading(X.row(i), y(i), noise_scale.size() ? noise_scale(i) : 1.0))
+      ++rejected_;  // the regressor drops it
   u.decision = policy_.next(static_cast<long>(gp_.size() + X.rows()));
   auto t0 = Clock::now();
   if (u.decision.refit)
   {
     const Eigen::VectorXd w = noise_scale.size() != 0 ? noise_scale : Eigen::VectorXd::Ones(y.size());
     u.fit_failed = !refit(X, y, w, u.decision);
+    lml_rows_ = gp_.size();
     if (u.fit_failed)
       policy_.countFailure();
     u.fit_ms = msSince(t0);
@@ -81,27 +87,19 @@ bool ExactGpSurrogate::refit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
   ya.tail(y.size()) = y;
   wa.head(n0) = gp_.noiseScale();
   wa.tail(w.size()) = w;
-  const Eigen::VectorXd previous = gp_.hyperparameters();
-  try
-  {
-    if (d.cold)
-      gp_ = prototype_;
-    gp_.fit(Xa, ya, wa);
-    FitParams f = params_.fit;
-    f.max_iterations = d.max_iterations;
-    const FitResult res = HyperparameterFitter(f).fit(gp_, d.restarts, rng_);
-    const bool skipped = gp_.size() < std::max(f.min_points, 1) || gp_.numHyperparameters() == 0;
-    return res.optimized || skipped;
-  }
-  catch (const std::exception&)
-  {
-    // Counted by the caller; fall back to the last hyperparameters on the new data.
-    gp_ = prototype_;
-    if (previous.size() == gp_.numHyperparameters())
-      gp_.setHyperparameters(previous);
-    gp_.fit(Xa, ya, wa);
-    return false;
-  }
+  return detail::refitHyperparameters(gp_, prototype_, d, params_.fit, rng_,
+                                      [&](GpRegressor& gp) { gp.fit(Xa, ya, wa); });
+}
+
+SurrogateStats ExactGpSurrogate::stats() const
+{
+  SurrogateStats s;
+  s.readings = gp_.size();
+  s.rejected = rejected_;
+  s.rows = gp_.size();
+  s.lml_rows = lml_rows_;
+  s.rebuilds = cache_.rebuilds();
+  return s;
 }
 
 }  // namespace gp

@@ -47,6 +47,7 @@ GpRegressor::GpRegressor(const GpRegressor& o)
   , y_(o.y_)
   , w_(o.w_)
   , scaling_(o.scaling_)
+  , replicates_(o.replicates_)
   , L_(o.L_)
   , L_inv_(o.L_inv_)
   , alpha_(o.alpha_)
@@ -87,7 +88,7 @@ void GpRegressor::filterRows(const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
   for (Eigen::Index i = 0; i < y.size(); ++i)
   {
     const double wi = w.size() ? w(i) : 1.0;
-    if (std::isfinite(y(i)) && X.row(i).allFinite() && std::isfinite(wi) && wi > 0.0)
+    if (validReading(X.row(i), y(i), wi))
     {
       keep.push_back(i);
     }
@@ -131,7 +132,7 @@ void GpRegressor::countDuplicates(const Eigen::MatrixXd& Xnew, Eigen::Index exis
   }
 }
 
-void GpRegressor::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::VectorXd& noise_scale)
+void GpRegressor::setData(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::VectorXd& noise_scale)
 {
   Eigen::MatrixXd Xc;
   Eigen::VectorXd yc, wc;
@@ -141,22 +142,48 @@ void GpRegressor::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const 
   y_ = yc;
   w_ = wc;
   countDuplicates(X_, 0);
+}
+
+void GpRegressor::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::VectorXd& noise_scale,
+                      const ReplicateTerms& replicates)
+{
+  if (!(replicates.scaling.scale > 0.0) || !std::isfinite(replicates.scaling.offset) ||
+      !std::isfinite(replicates.scaling.scale))
+  {
+    throw std::invalid_argument("GpRegressor::fit: the replicates' scaling needs a finite offset and scale > 0");
+  }
+  setData(X, y, noise_scale);
+  scaling_ = replicates.scaling;
+  replicates_ = replicates;
+  data_status_.constant_targets = false;
+  mean_->adaptToData(X_, y_);
+  workspace_.prepare(X_);
+  condition();
+}
+
+double GpRegressor::replicateLml(double s2, double* d_log_s2) const
+{
+  const double extra = static_cast<double>(replicates_.extra_readings);
+  const double ss = replicates_.scatter_db2 / (scaling_.scale * scaling_.scale);
+  if (d_log_s2)
+    *d_log_s2 = -0.5 * extra + 0.5 * ss / s2;
+  if (extra == 0.0 && ss == 0.0 && replicates_.log_scale == 0.0)
+    return 0.0;
+  return -0.5 * extra * (kLog2Pi + std::log(s2)) + replicates_.log_scale - 0.5 * ss / s2;
+}
+
+void GpRegressor::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::VectorXd& noise_scale)
+{
+  setData(X, y, noise_scale);
 
   scaling_ = TargetScaling();
   data_status_.constant_targets = false;
+  replicates_ = ReplicateTerms();
   if (params_.standardize && y_.size() > 0)
   {
-    scaling_.offset = y_.mean();
-    const double sd = std::sqrt((y_.array() - scaling_.offset).square().mean());
-    if (y_.size() >= 2 && sd > 1e-12 * std::max(1.0, std::abs(scaling_.offset)))
-    {
-      scaling_.scale = sd;
-    }
-    else
-    {
-      data_status_.constant_targets = y_.size() >= 2;
-      scaling_.scale = 1.0;
-    }
+    const double mean = y_.mean();
+    const double sd = std::sqrt((y_.array() - mean).square().mean());
+    scaling_ = standardScaling(static_cast<long>(y_.size()), mean, sd, &data_status_.constant_targets);
   }
   mean_->adaptToData(X_, y_);
   workspace_.prepare(X_);
@@ -194,7 +221,8 @@ void GpRegressor::condition()
   const Eigen::VectorXd r = standardizedResidual();
   v_ = L_.triangularView<Eigen::Lower>().solve(r);
   alpha_ = L_.transpose().triangularView<Eigen::Upper>().solve(v_);
-  lml_ = -0.5 * v_.squaredNorm() - L_.diagonal().array().log().sum() - 0.5 * static_cast<double>(n) * kLog2Pi;
+  lml_ = -0.5 * v_.squaredNorm() - L_.diagonal().array().log().sum() - 0.5 * static_cast<double>(n) * kLog2Pi +
+         replicateLml(noise_variance_, nullptr);
 }
 
 void GpRegressor::addPoints(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::VectorXd& noise_scale)
@@ -257,7 +285,8 @@ void GpRegressor::addPoints(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, 
   v.tail(m) = L22.triangularView<Eigen::Lower>().solve(r.tail(m) - B.transpose() * v_);
   v_ = v;
   alpha_ = L_.transpose().triangularView<Eigen::Upper>().solve(v_);
-  lml_ = -0.5 * v_.squaredNorm() - L_.diagonal().array().log().sum() - 0.5 * static_cast<double>(n + m) * kLog2Pi;
+  lml_ = -0.5 * v_.squaredNorm() - L_.diagonal().array().log().sum() - 0.5 * static_cast<double>(n + m) * kLog2Pi +
+         replicateLml(noise_variance_, nullptr);
 }
 
 void GpRegressor::predict(const Eigen::MatrixXd& Xq, Eigen::VectorXd& mean, Eigen::VectorXd& variance,
@@ -496,7 +525,9 @@ double GpRegressor::lmlAndGradient(const Eigen::VectorXd& h, Eigen::VectorXd* gr
   const Eigen::VectorXd r = standardizedResidual();
   const Eigen::VectorXd v = L.solve(r);
   const Eigen::VectorXd alpha = LA.transpose().triangularView<Eigen::Upper>().solve(v);
-  const double lml = -0.5 * v.squaredNorm() - A.diagonal().array().log().sum() - 0.5 * static_cast<double>(n) * kLog2Pi;
+  double d_replicates = 0.0;
+  const double lml = -0.5 * v.squaredNorm() - A.diagonal().array().log().sum() -
+                     0.5 * static_cast<double>(n) * kLog2Pi + replicateLml(noise_variance_, &d_replicates);
   if (!gradient)
   {
     return lml;
@@ -514,7 +545,7 @@ double GpRegressor::lmlAndGradient(const Eigen::VectorXd& h, Eigen::VectorXd* gr
   int k = nk;
   if (params_.fit_noise)
   {
-    (*gradient)(k++) = 0.5 * noise_variance_ * W.diagonal().dot(w_);
+    (*gradient)(k++) = 0.5 * noise_variance_ * W.diagonal().dot(w_) + d_replicates;
   }
   if (mean_->numParams() > 0)
   {

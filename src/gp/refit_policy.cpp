@@ -25,6 +25,7 @@ void RefitPolicy::validate(const RefitParams& p)
   require(p.restarts >= 0 && p.warm_restarts >= 0, "restarts and warm_restarts must be >= 0");
   require(p.max_fit_iterations >= 1 && p.warm_max_fit_iterations >= 1,
           "max_fit_iterations and warm_max_fit_iterations must be >= 1");
+  require(p.lml_max_cells >= 2, "lml_max_cells must be >= 2");
 }
 
 RefitPolicy::RefitPolicy(const RefitParams& params) : params_(params)

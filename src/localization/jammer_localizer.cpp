@@ -9,7 +9,7 @@
 
 #include "active_jammer_localization/acquisition/make_acquisition.h"
 #include "active_jammer_localization/gp/constant_mean.h"
-#include "active_jammer_localization/gp/exact_gp_surrogate.h"
+#include "active_jammer_localization/gp/bounded_gp_surrogate.h"
 #include "active_jammer_localization/gp/floor_readings.h"
 #include "active_jammer_localization/gp/log_distance_mean.h"
 #include "active_jammer_localization/gp/two_scale_se_kernel.h"
@@ -33,6 +33,7 @@ gp::SurrogateParams surrogateParamsOf(const LocalizerParams& p, bool with_varian
 {
   gp::SurrogateParams s;
   s.refit = static_cast<const gp::RefitParams&>(p);  // the refit fields of LocalizerParams
+  s.bounds = static_cast<const gp::ModelBounds&>(p);  // and its size bounds
   s.fit.seed = p.seed * 2654435761u + 17u;
   s.with_variance = with_variance;
   s.capacity = p.initial_readings + p.readings_per_iteration * p.iterations + 8;
@@ -73,8 +74,8 @@ JammerLocalizer::JammerLocalizer(const world::WorldModel& world, const Localizer
   strategy_ = planning::makeSamplingStrategy(params_.strategy, strategyParamsOf(params_));
   if (strategy_->needsAcquisition())
     acquisition_ = acquisition::makeAcquisition(params_.acquisition, params_.kappa, params_.seed);
-  surrogate_ = std::make_unique<gp::ExactGpSurrogate>(makeRegressor(), features_,
-                                                      surrogateParamsOf(params_, strategy_->needsAcquisition()));
+  surrogate_ = std::make_unique<gp::BoundedGpSurrogate>(makeRegressor(), features_,
+                                                        surrogateParamsOf(params_, strategy_->needsAcquisition()));
   agent_ = F.indexOf(start);
   if (agent_ < 0)
     agent_ = F.nearestIndex(start);

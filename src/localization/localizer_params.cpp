@@ -96,6 +96,7 @@ void validate(const LocalizerParams& p)
   {
     require(false, e.what());
   }
+  require(p.exact_max_readings >= 0 && p.inducing_max >= 1, "exact_max_readings must be >= 0, inducing_max >= 1");
   require(p.exploit_radius_m >= 0.0 && p.region_beta >= 0.0, "exploit_radius_m, region_beta must be >= 0");
   require(p.local_every >= 0 && std::isfinite(p.local_radius_m) && p.local_radius_m >= 0.0 && p.local_patience >= 0,
           "local_every >= 0, local_radius_m finite and >= 0, local_patience >= 0");

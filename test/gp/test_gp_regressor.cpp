@@ -8,6 +8,7 @@
 #include "active_jammer_localization/gp/gp_regressor.h"
 #include "active_jammer_localization/gp/log_distance_mean.h"
 #include "active_jammer_localization/gp/matern52_kernel.h"
+#include "active_jammer_localization/gp/merged_readings.h"
 #include "active_jammer_localization/gp/se_ard_kernel.h"
 #include "active_jammer_localization/gp/two_scale_se_kernel.h"
 #include "active_jammer_localization/gp/zero_mean.h"
@@ -195,6 +196,96 @@ TEST(GpRegressor, IncrementalUpdateEqualsFullRefit)
   EXPECT_LT((m1 - m2).cwiseAbs().maxCoeff(), 1e-8);
   EXPECT_LT((v1 - v2).cwiseAbs().maxCoeff(), 1e-8);
   EXPECT_NEAR(model.logMarginalLikelihood(), full.logMarginalLikelihood(), 1e-8);
+}
+
+TEST(GpRegressor, MergedRowsWithReplicateTermsEqualTheReadingsThemselves)
+{
+  // 14 cells, 1-6 readings each (heteroscedastic: floor-like readings with scale 10), alpha = 0: merging is exact.
+  std::mt19937 rng(21);
+  const Eigen::MatrixXd cells = ajl_gp_test::randomRows(14, 3, rng);
+  std::uniform_int_distribution<int> reps(1, 6);
+  std::normal_distribution<double> noise(0.0, 1.5);
+  std::vector<Eigen::RowVectorXd> xs;
+  std::vector<double> ys, ws;
+  const Eigen::VectorXd f = ajl_gp_test::smoothField(cells);
+  for (Eigen::Index c = 0; c < cells.rows(); ++c)
+    for (int k = reps(rng); k > 0; --k)
+    {
+      xs.push_back(cells.row(c));
+      ys.push_back(f(c) + noise(rng));
+      ws.push_back(k % 3 == 0 ? 10.0 : 1.0);
+    }
+  const Eigen::Index n = static_cast<Eigen::Index>(ys.size());
+  Eigen::MatrixXd X(n, 3);
+  Eigen::VectorXd y(n), w(n);
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    X.row(i) = xs[static_cast<std::size_t>(i)];
+    y(i) = ys[static_cast<std::size_t>(i)];
+    w(i) = ws[static_cast<std::size_t>(i)];
+  }
+  ASSERT_GT(n, 30);
+  MergedReadings table(3);
+  table.add(X, y, w);
+  ASSERT_EQ(table.cells(), 14);
+  Eigen::MatrixXd Xm;
+  Eigen::VectorXd ym, wm;
+  table.rows(table.all(), Xm, ym, wm);
+
+  GpParams exact;
+  exact.alpha = 0.0;
+  for (int mean_kind = 0; mean_kind < 2; ++mean_kind)
+  {
+    auto makeMean = [&]() -> MeanFunctionPtr {
+      if (mean_kind == 0)
+        return std::make_unique<ZeroMean>();
+      return std::make_unique<ConstantMean>(0.2);
+    };
+    GpRegressor raw(std::make_unique<TwoScaleSeKernel>(), makeMean(), exact);
+    raw.fit(X, y, w);
+    GpRegressor merged(std::make_unique<TwoScaleSeKernel>(), makeMean(), exact);
+    merged.fit(Xm, ym, wm, table.replicates(table.all(), table.scaling()));
+    ASSERT_EQ(merged.size(), 14);
+    EXPECT_NEAR(merged.scaling().offset, raw.scaling().offset, 1e-12);
+    EXPECT_NEAR(merged.scaling().scale, raw.scaling().scale, 1e-12);
+    EXPECT_NEAR(merged.logMarginalLikelihood(), raw.logMarginalLikelihood(), 1e-8);
+
+    std::vector<Eigen::VectorXd> hs = raw.sampleHyperparameters(3, rng);
+    hs.push_back(raw.hyperparameters());
+    for (const Eigen::VectorXd& h : hs)
+    {
+      Eigen::VectorXd g_raw, g_merged;
+      const double l_raw = raw.lmlAndGradient(h, &g_raw);
+      const double l_merged = merged.lmlAndGradient(h, &g_merged);
+      EXPECT_NEAR(l_merged, l_raw, 1e-7 * std::max(1.0, std::abs(l_raw)));
+      EXPECT_LT((g_merged - g_raw).cwiseAbs().maxCoeff(), 1e-6 * std::max(1.0, g_raw.cwiseAbs().maxCoeff()));
+      expectGradientMatches(g_merged, fdGradient(merged, h));
+    }
+    const Eigen::VectorXd h = hs.front();
+    raw.setHyperparameters(h);
+    merged.setHyperparameters(h);
+    const Eigen::MatrixXd Q = ajl_gp_test::randomRows(300, 3, rng);
+    Eigen::VectorXd m1, v1, m2, v2;
+    raw.predict(Q, m1, v1);
+    merged.predict(Q, m2, v2);
+    EXPECT_LT((m1 - m2).cwiseAbs().maxCoeff(), 1e-8 * std::max(1.0, m1.cwiseAbs().maxCoeff()));
+    EXPECT_LT((v1 - v2).cwiseAbs().maxCoeff(), 1e-8 * std::max(1.0, v1.maxCoeff()));
+    // Single readings appended to merged rows stay exact (the terms are kept).
+    const Eigen::MatrixXd Xn = cells.topRows(3);
+    const Eigen::VectorXd yn = f.head(3).array() + 1.0;
+    raw.addPoints(Xn, yn);
+    merged.addPoints(Xn, yn);
+    EXPECT_NEAR(merged.logMarginalLikelihood(), raw.logMarginalLikelihood(), 1e-7 * std::abs(raw.logMarginalLikelihood()));
+    raw.predict(Q, m1, v1);
+    merged.predict(Q, m2, v2);
+    EXPECT_LT((m1 - m2).cwiseAbs().maxCoeff(), 1e-7 * std::max(1.0, m1.cwiseAbs().maxCoeff()));
+  }
+  // A plain fit() drops the terms.
+  GpRegressor again;
+  again.fit(Xm, ym, wm, table.replicates(table.all(), table.scaling()));
+  again.fit(Xm, ym, wm);
+  EXPECT_EQ(again.replicates().extra_readings, 0);
+  EXPECT_THROW(again.fit(Xm, ym, wm, ReplicateTerms{TargetScaling{0.0, 0.0}, 0, 0.0, 0.0}), std::invalid_argument);
 }
 
 TEST(GpRegressor, WithoutDataPredictsThePrior)

@@ -41,6 +41,8 @@ public:
   const GpRegressor& model() const override { return gp_; }
   Eigen::Index size() const override { return gp_.size(); }
   const RefitPolicy& refitPolicy() const override { return policy_; }
+  /** @brief Regime kExact; cells are not tracked (0). */
+  SurrogateStats stats() const override;
   /** @brief The posterior over the query set (rebuild and append counts). */
   const PosteriorCache& posterior() const { return cache_; }
 
@@ -54,6 +56,8 @@ private:
   RefitPolicy policy_;
   std::mt19937 rng_;
   PosteriorCache cache_;
+  long rejected_ = 0;
+  long lml_rows_ = 0;
 };
 
 }  // namespace gp

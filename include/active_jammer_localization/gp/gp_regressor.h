@@ -2,6 +2,7 @@
 #ifndef ACTIVE_JAMMER_LOCALIZATION_GP_GP_REGRESSOR_H
 #define ACTIVE_JAMMER_LOCALIZATION_GP_GP_REGRESSOR_H
 
+#include <cmath>
 #include <optional>
 #include <random>
 #include <string>
@@ -55,6 +56,24 @@ struct DataStatus
 };
 
 /**
+ * @brief What rows that each merge several readings at one input (MergedReadings) leave out of the LML, and the
+ *        standardisation of the readings behind them. With these terms the LML of the merged rows and its gradient
+ *        equal those of the readings themselves (exactly for GpParams::alpha = 0), and so does the posterior.
+ *
+ * Readings y_i = f(x_c) + e_i, e_i ~ N(0, s_n^2 w_i), at one input x_c are one row with the precision-weighted mean
+ * ybar_c and noise scale w_c = 1 / sum_i 1/w_i; the LML of the readings is that of the rows plus
+ * sum_c [-(k_c - 1)/2 log(2 pi s_n^2) + 1/2 log w_c - 1/2 sum_i log w_i - SS_c / (2 s_n^2)],
+ * SS_c = sum_i (y_i - ybar_c)^2 / w_i in standardised units.
+ */
+struct ReplicateTerms
+{
+  TargetScaling scaling;     //!< standardisation of the readings (their mean and std, not the rows')
+  long extra_readings = 0;   //!< readings - rows (sum_c k_c - 1)
+  double log_scale = 0.0;    //!< sum_c (1/2 log w_c - 1/2 sum_i log w_i)
+  double scatter_db2 = 0.0;  //!< sum_c SS_c in dB units [dB^2] (divided by scale^2 for the LML)
+};
+
+/**
  * @brief Exact GP regression y = m(x) + f(x) + e, f ~ GP(0, k), e_i ~ N(0, s_n^2 w_i + alpha) on standardised targets.
  *
  * w_i is a per-reading noise scale (1 for ordinary readings, larger for readings at the receiver floor: see
@@ -80,6 +99,14 @@ public:
    * @throw std::invalid_argument on inconsistent sizes or wrong feature dimension
    */
   void fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::VectorXd& noise_scale = Eigen::VectorXd());
+  /**
+   * @brief fit() on rows that merge several readings each (MergedReadings::rows()): the scaling is
+   *        replicates.scaling, and the LML and its gradient include the replicates' terms, so both equal those of the
+   *        readings themselves. addPoints() afterwards keeps the terms (appended rows are single readings).
+   * @throw std::invalid_argument as fit(), or on a non-positive scale
+   */
+  void fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::VectorXd& noise_scale,
+           const ReplicateTerms& replicates);
 
   /** @brief Add readings; O(n^2) per row rank-extension of the factor, hyperparameters and scaling unchanged. */
   void addPoints(const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
@@ -99,7 +126,8 @@ public:
    */
   Eigen::VectorXd samplePosterior(const Eigen::MatrixXd& Xq, std::mt19937& rng, int num_features = 1024) const;
 
-  /** @brief LML of the standardised targets at the current hyperparameters (scikit-learn's convention). */
+  /** @brief LML of the standardised targets at the current hyperparameters (scikit-learn's convention; with the
+   *         replicate terms of a merged fit()). */
   double logMarginalLikelihood() const { return lml_; }
 
   /**
@@ -124,6 +152,8 @@ public:
   /** @brief s_n^2 in standardised units (times scale^2 for dB^2). */
   double noiseVariance() const { return noise_variance_; }
   const TargetScaling& scaling() const { return scaling_; }
+  /** @brief The replicate terms of the last fit() (all zero after a plain fit()). */
+  const ReplicateTerms& replicates() const { return replicates_; }
 
   Eigen::Index size() const { return X_.rows(); }
   const Eigen::MatrixXd& X() const { return X_; }
@@ -135,6 +165,13 @@ public:
   const FactorStatus& factorStatus() const { return factor_status_; }
   const DataStatus& dataStatus() const { return data_status_; }
 
+  /** @brief Whether a reading enters the model: finite features and value, finite noise scale > 0 (the rest is
+   *         dropped and counted). */
+  static bool validReading(const Eigen::Ref<const Eigen::RowVectorXd>& x, double y, double noise_scale)
+  {
+    return std::isfinite(y) && x.allFinite() && std::isfinite(noise_scale) && noise_scale > 0.0;
+  }
+
   /** @brief The physics mean's source estimate (normalised px, py), if the mean is a LogDistanceMean. */
   std::optional<Eigen::Vector2d> theta() const;
 
@@ -142,6 +179,10 @@ private:
   void filterRows(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::VectorXd& w, Eigen::MatrixXd& Xo,
                   Eigen::VectorXd& yo, Eigen::VectorXd& wo);
   void countDuplicates(const Eigen::MatrixXd& Xnew, Eigen::Index existing);
+  /** @brief Replace the data (filtered) without conditioning. */
+  void setData(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::VectorXd& noise_scale);
+  /** @brief The replicate terms' share of the LML at noise variance s2, and (optional) its d / d log s2. */
+  double replicateLml(double s2, double* d_log_s2) const;
   void applyHyperparameters(const Eigen::VectorXd& h);
   /** @brief The hyperparameter box: upper or lower ends (kernel, log noise, mean). */
   Eigen::VectorXd bounds(bool upper) const;
@@ -158,6 +199,7 @@ private:
   Eigen::MatrixXd X_;
   Eigen::VectorXd y_, w_;
   TargetScaling scaling_;
+  ReplicateTerms replicates_;
 
   // Conditioned state.
   Eigen::MatrixXd L_;             //!< lower Cholesky factor of K + D (LLT paths)

@@ -23,6 +23,11 @@ struct RefitParams
   int warm_restarts = 1;              //!< random restarts of a warm refit [1]
   int max_fit_iterations = 100;       //!< L-BFGS-B iterations per start of a cold fit [100]
   int warm_max_fit_iterations = 100;  //!< L-BFGS-B iterations per start of a warm refit [100]
+  /** @brief Once readings are merged per cell (BoundedGpSurrogate above ModelBounds::exact_max_readings), a refit
+   *         maximises the exact LML of at most this many cells' merged readings (all of them while they fit; else
+   *         half at the highest readings, half by coverage), so one LML evaluation costs at most O(lml_max_cells^3).
+   *         The exact regime refits on all readings, as before. [200] */
+  int lml_max_cells = 200;
 };
 
 /** @brief What one update of the surrogate does: an incremental update, or a refit (cold or warm) and its effort. */
@@ -55,6 +60,9 @@ public:
    * @param[in] n readings in the model after this update
    */
   RefitDecision next(long n);
+  /** @brief Measure growth in another unit from now on (BoundedGpSurrogate: readings, then merged cells): the last
+   *         refit's n becomes n. */
+  void rebase(long n) { last_refit_n_ = n; }
   /** @brief Count a refit that failed (every start failed or the fit threw; the previous hyperparameters stay). */
   void countFailure() { ++failures_; }
 

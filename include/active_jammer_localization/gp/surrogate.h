@@ -8,6 +8,7 @@
 
 #include "active_jammer_localization/gp/gp_regressor.h"
 #include "active_jammer_localization/gp/hyperparameter_fitter.h"
+#include "active_jammer_localization/gp/model_bounds.h"
 #include "active_jammer_localization/gp/refit_policy.h"
 
 namespace active_jammer_localization
@@ -19,8 +20,29 @@ struct SurrogateParams
 {
   RefitParams refit;          //!< when to re-optimise the hyperparameters, and with how much effort
   FitParams fit;              //!< optimiser settings (max_iterations is set per refit by the policy)
+  ModelBounds bounds;         //!< size bounds (BoundedGpSurrogate only)
   bool with_variance = true;  //!< maintain the posterior variance over the query set (the acquisition needs it)
   int capacity = 256;         //!< readings expected (storage reserved once; more is allowed)
+};
+
+/** @brief Which model is behind a surrogate's posterior. */
+enum class Regime
+{
+  kExact,   //!< a GP on every reading
+  kMerged,  //!< readings merged per cell; at most ModelBounds::inducing_max cells per rebuild
+};
+
+/** @brief Sizes and counters of a surrogate (what a user checks to see the cost stays bounded). */
+struct SurrogateStats
+{
+  Regime regime = Regime::kExact;
+  long readings = 0;  //!< readings in the model
+  long rejected = 0;  //!< readings update() dropped: non-finite value or feature, non-positive noise scale
+  long cells = 0;     //!< distinct inputs (visited cells) seen
+  long rows = 0;      //!< rows of the GP behind the posterior (merged: centre rows + rows appended since)
+  long centres = 0;   //!< merged regime: cells that were rows at the last rebuild (the inducing cells) [0 in exact]
+  long lml_rows = 0;  //!< rows of the last refit's LML
+  long rebuilds = 0;  //!< posterior rebuilds (refits, compactions, the switch)
 };
 
 /** @brief What one Surrogate::update() did. */
@@ -37,8 +59,8 @@ struct SurrogateUpdate
  *        talks to. update() takes a batch of readings and brings mean() and variance() over the query rows up to
  *        date, refitting the hyperparameters when the RefitPolicy says so.
  *
- * ExactGpSurrogate is the exact GP. A bounded-cost variant (readings merged per cell, a sparse GP above a size)
- * implements the same interface.
+ * ExactGpSurrogate is the exact GP on every reading; BoundedGpSurrogate (what the localizer uses) is the exact GP up
+ * to a number of readings, then readings merged per cell with at most ModelBounds::inducing_max rows.
  */
 class Surrogate
 {
@@ -63,6 +85,8 @@ public:
   virtual Eigen::Index size() const = 0;
   /** @brief The refit policy and its counters (updates, refits, failures). */
   virtual const RefitPolicy& refitPolicy() const = 0;
+  /** @brief Sizes and counters. */
+  virtual SurrogateStats stats() const = 0;
 };
 
 using SurrogatePtr = std::unique_ptr<Surrogate>;

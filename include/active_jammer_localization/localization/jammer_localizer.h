@@ -89,9 +89,11 @@ struct StepResult
  * @brief The BO loop of DESIGN.md over one world: readings D, agent cell, GP surrogate, acquisition over F, and a
  *        sampling strategy (A-UCB*, A-UCB* delta = inf, RM, RIS).
  *
- * Use: addReading() for D0 and for every new reading, update() to ingest them into the surrogate
- * (gp::ExactGpSurrogate: refits as the gp::RefitPolicy of LocalizerParams decides, rank-b posterior updates in
- * between), estimates(), then plan() for the next path and waypoints (the agent moves to the path's end).
+ * Use: addReading() for D0 and for every new reading, update() to ingest all of them into the surrogate
+ * (gp::BoundedGpSurrogate: the exact GP up to LocalizerParams::exact_max_readings readings, then readings merged
+ * per cell with at most inducing_max rows; refits as the gp::RefitPolicy of LocalizerParams decides, rank-b
+ * posterior updates in between), estimates(), then plan() for the next path and waypoints (the agent moves to the
+ * path's end).
  * step() = update() + plan(). Not thread-safe; one instance per trial. The world must outlive the localizer.
  */
 class JammerLocalizer
@@ -138,9 +140,16 @@ public:
   const LocalizerParams& params() const { return params_; }
   int updates() const { return updates_; }
   int refits() const { return surrogate_->refitPolicy().refits(); }
+  /** @brief Refits that failed (the previous hyperparameters stayed). */
   int fitFailures() const { return surrogate_->refitPolicy().failures(); }
-  /** @brief Readings in the model. */
+  /** @brief Readings in the model (every accepted reading after update(); readingCounters().accepted counts them
+   *         at addReading()). */
   long readings() const { return static_cast<long>(y_all_.size()); }
+  /** @brief Readings accepted but not yet in the model (queued for the next update()). */
+  long pending() const { return static_cast<long>(pending_.size()); }
+  /** @brief The model's sizes: regime (exact / merged), readings, merged cells, GP rows, centre (inducing) cells,
+   *         rows of the last refit's LML, posterior rebuilds. */
+  gp::SurrogateStats modelStats() const { return surrogate_->stats(); }
 
 private:
   struct Pending

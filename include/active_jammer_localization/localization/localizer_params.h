@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "active_jammer_localization/gp/model_bounds.h"
 #include "active_jammer_localization/gp/refit_policy.h"
 
 namespace active_jammer_localization
@@ -29,7 +30,7 @@ const char* meanKindName(MeanKind kind);
  * 80 iterations, 3 restarts, zero mean, full refit every iteration. paperProfile() returns exactly these,
  * bestProfile() our default (see docs/LOCALIZATION.md for each change and its ablation).
  */
-struct LocalizerParams : gp::RefitParams
+struct LocalizerParams : gp::RefitParams, gp::ModelBounds
 {
   // --- Data (paper Sec. 4) ---
   int initial_readings = 35;      //!< b0: crowdsourced readings in D0, cells uniform from F (distinct) [35]
@@ -60,7 +61,9 @@ struct LocalizerParams : gp::RefitParams
   double floor_band_db = 3.2;       //!< [dB]
   double floor_noise_factor = 10.0; //!< [-]
   // Refit policy: the inherited gp::RefitParams fields restarts, warm_restarts, refit_every, refit_growth,
-  // refit_cold, max_fit_iterations, warm_max_fit_iterations (defaults = the paper's), applied by gp::RefitPolicy.
+  // refit_cold, max_fit_iterations, warm_max_fit_iterations (defaults = the paper's), lml_max_cells, applied by
+  // gp::RefitPolicy. Model size: the inherited gp::ModelBounds fields exact_max_readings, inducing_max, applied by
+  // gp::BoundedGpSurrogate (the paper's sampling never reaches them).
 
   // --- Exploitation (ours) ---
   /** @brief When the credible region (cells whose UCB reaches the best LCB, beta = region_beta) fits in a disc of
