@@ -122,7 +122,8 @@ void JammerLocalizer::setAgentCell(const world::Cell& cell)
 ReadingStatus JammerLocalizer::addReading(const world::Reading& r)
 {
   const bool variance_ok = std::isnan(r.variance) || (std::isfinite(r.variance) && r.variance > 0.0);
-  if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.rss_dbm) || !variance_ok)
+  if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.rss_dbm) || std::abs(r.rss_dbm) > kMaxAbsDbm ||
+      !variance_ok)
   {
     ++counters_.rejected_nonfinite;
     return ReadingStatus::kRejectedNonFinite;
@@ -144,10 +145,37 @@ ReadingStatus JammerLocalizer::addReading(const world::Reading& r)
   return ReadingStatus::kAccepted;
 }
 
+void JammerLocalizer::gateOutliers()
+{
+  const gp::GpRegressor& gp = surrogate_->model();
+  if (params_.outlier_gate <= 0.0 || gp.size() == 0)
+    return;
+  const Eigen::Index b = static_cast<Eigen::Index>(pending_.size());
+  Eigen::MatrixXd Xb(b, 3);
+  for (Eigen::Index i = 0; i < b; ++i)
+    Xb.row(i) = pending_[static_cast<std::size_t>(i)].features;
+  Eigen::VectorXd mu, var;
+  gp.predict(Xb, mu, var);  // the posterior before this batch, at the readings' own positions
+  const double noise_db2 = gp.noiseVariance() * gp.scaling().scale * gp.scaling().scale;
+  const double nu = params_.outlier_dof;
+  for (Eigen::Index i = 0; i < b; ++i)
+  {
+    Pending& p = pending_[static_cast<std::size_t>(i)];
+    const double z = (p.y - mu[i]) / std::sqrt(var[i] + noise_db2 * p.scale);
+    if (!(std::abs(z) > params_.outlier_gate) || !(std::abs(p.y - mu[i]) > params_.outlier_gate_db))
+      continue;
+    // Capped: a reading 1000 sd off is as good as gone; an infinite scale would drop it from the model.
+    p.scale *= std::min((nu + z * z) / (nu + 1.0), 1e6);
+    p.gated = true;
+    ++counters_.gated;
+  }
+}
+
 bool JammerLocalizer::update()
 {
   if (pending_.empty())
     return false;
+  gateOutliers();
   const Eigen::Index b = static_cast<Eigen::Index>(pending_.size());
   Eigen::MatrixXd Xb(b, 3);
   Eigen::VectorXd yb(b), wb(b);
@@ -163,7 +191,7 @@ bool JammerLocalizer::update()
     const int k = F.indexOf(p.cell);
     if (k >= 0)
       ++visits_[k];
-    if (best_reading_ < 0 || p.y > y_all_[best_reading_])
+    if (!p.gated && (best_reading_ < 0 || p.y > y_all_[best_reading_]))
       best_reading_ = static_cast<int>(y_all_.size()) - 1;
   }
   pending_.clear();

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -276,4 +278,233 @@ TEST(JammerLocalizer, LocalExploitationGivesUpAfterPatienceWithoutANewBest)
   EXPECT_TRUE(local[1]);
   EXPECT_FALSE(local[2]);
   EXPECT_FALSE(local[3]);
+}
+
+namespace
+{
+/** @brief Every map and estimate the localizer publishes is finite (issue 15: numerical robustness). */
+void expectFiniteOutputs(const JammerLocalizer& loc, const std::string& what)
+{
+  ASSERT_GT(loc.posteriorMean().size(), 0) << what;
+  EXPECT_TRUE(loc.posteriorMean().allFinite()) << what;
+  if (loc.posteriorVariance().size() > 0)
+  {
+    EXPECT_TRUE(loc.posteriorVariance().allFinite()) << what;
+    EXPECT_GE(loc.posteriorVariance().minCoeff(), 0.0) << what;
+    EXPECT_TRUE(std::isfinite(loc.estimates().region_radius_m)) << what;
+    EXPECT_TRUE(std::isfinite(loc.estimates().max_sigma_region_db)) << what;
+  }
+  if (loc.acquisitionMap().size() > 0)
+  {
+    EXPECT_TRUE(loc.acquisitionMap().allFinite()) << what;
+  }
+  const Estimates& e = loc.estimates();
+  for (const Estimate* s : {&e.boe, &e.sme})
+  {
+    EXPECT_TRUE(s->valid) << what;
+    EXPECT_TRUE(std::isfinite(s->x) && std::isfinite(s->y)) << what;
+  }
+  EXPECT_TRUE(std::isfinite(loc.model().logMarginalLikelihood())) << what;
+}
+
+/** @brief Feed `values` at `cells` (F indices) in batches of `batch`, plan after every update; check the outputs. */
+void stream(JammerLocalizer& loc, const world::WorldModel& w, const std::vector<int>& cells,
+            const std::vector<double>& values, int batch, const std::string& what)
+{
+  for (std::size_t i = 0; i < cells.size(); ++i)
+  {
+    ASSERT_EQ(loc.addReading(at(w, cells[i], values[i])), ReadingStatus::kAccepted) << what;
+    if ((i + 1) % static_cast<std::size_t>(batch) == 0 || i + 1 == cells.size())
+    {
+      loc.update();
+      loc.plan();
+      expectFiniteOutputs(loc, what + " after " + std::to_string(i + 1) + " readings");
+      if (::testing::Test::HasFailure())
+        return;
+    }
+  }
+}
+
+/** @brief A smooth field over F with its peak at F index `peak` (dBm, floor -110). */
+double bump(const world::WorldModel& w, int peak, int k)
+{
+  const world::Cell a = w.feasibleSet().cell(peak), c = w.feasibleSet().cell(k);
+  const double d = std::hypot(a.i - c.i, a.j - c.j) * w.geometry().resolution;
+  return std::max(-50.0 - 20.0 * std::log10(std::max(d, 1.0)), -110.0);
+}
+}  // namespace
+
+TEST(JammerLocalizerRobustness, IdenticalPositionsAndLongConstantRuns)
+{
+  const world::WorldModel& w = tinyWorld();
+  const int nF = static_cast<int>(w.feasibleSet().size());
+  JammerLocalizer loc(w, bestProfile(), w.feasibleSet().cell(0));
+  std::vector<int> cells;
+  std::vector<double> values;
+  for (int i = 0; i < 35; ++i)
+  {
+    cells.push_back((i * 61) % nF);
+    values.push_back(bump(w, 100, cells.back()));
+  }
+  stream(loc, w, cells, values, 35, "D0");
+  // 3000 readings at one cell (alternating by 1 dB), then 3000 identical readings at another one.
+  cells.assign(3000, 7);
+  values.assign(3000, -70.0);
+  for (std::size_t i = 0; i < values.size(); i += 2)
+    values[i] = -71.0;
+  stream(loc, w, cells, values, 250, "one cell");
+  cells.assign(3000, 300);
+  values.assign(3000, -88.0);
+  stream(loc, w, cells, values, 500, "constant run");
+  const gp::SurrogateStats st = loc.modelStats();
+  EXPECT_EQ(st.readings, 6035);
+  EXPECT_EQ(loc.readings(), 6035);
+  EXPECT_EQ(loc.readingCounters().accepted, 6035);
+  EXPECT_EQ(st.regime, gp::Regime::kMerged);
+  EXPECT_LE(st.cells, 37);
+  EXPECT_LE(st.rows, 2 * st.cells);
+  EXPECT_EQ(loc.fitFailures(), 0);
+}
+
+TEST(JammerLocalizerRobustness, SpikesAndImplausibleValues)
+{
+  const world::WorldModel& w = tinyWorld();
+  const int nF = static_cast<int>(w.feasibleSet().size()), peak = nF / 2;
+  std::vector<int> cells;
+  std::vector<double> values;
+  for (int i = 0; i < 600; ++i)
+  {
+    const int k = (i * 37 + 11) % nF;
+    cells.push_back(k);
+    // After D0 (the first batch of 40), every 13th reading a +60 dB spike, every 17th -200 dBm.
+    values.push_back(bump(w, peak, k) + (i >= 40 && i % 13 == 12 ? 60.0 : 0.0));
+    if (i >= 40 && i % 17 == 16)
+      values.back() = -200.0;
+  }
+  cells.push_back(peak);
+  values.push_back(bump(w, peak, peak));
+  for (const double gate : {0.0, 4.0})
+  {
+    LocalizerParams p = bestProfile();
+    p.outlier_gate = gate;
+    JammerLocalizer loc(w, p, w.feasibleSet().cell(0));
+    stream(loc, w, cells, values, 40, "gate " + std::to_string(gate));
+    EXPECT_EQ(loc.readings(), 601);
+    const world::Cell boe = loc.estimates().boe.cell;
+    if (gate == 0.0)
+    {
+      EXPECT_EQ(loc.readingCounters().gated, 0);
+      EXPECT_NE(boe, w.feasibleSet().cell(peak));  // a spike is the best reading
+    }
+    else
+    {
+      // The 43 spikes and 33 lows are gated (a few true readings may be too): the best reading left is the peak's.
+      EXPECT_GE(loc.readingCounters().gated, 43);
+      EXPECT_LT(loc.readingCounters().gated, 110);
+      EXPECT_EQ(boe, w.feasibleSet().cell(peak));
+    }
+  }
+  // No receiver reports |value| > kMaxAbsDbm: rejected and counted, not modelled.
+  JammerLocalizer loc(w, bestProfile(), w.feasibleSet().cell(0));
+  EXPECT_EQ(loc.addReading(at(w, 3, 1e300)), ReadingStatus::kRejectedNonFinite);
+  EXPECT_EQ(loc.addReading(at(w, 3, -2000.0)), ReadingStatus::kRejectedNonFinite);
+  EXPECT_EQ(loc.readingCounters().rejected_nonfinite, 2);
+}
+
+TEST(JammerLocalizerRobustness, AllReadingsAtTheFloor)
+{
+  const world::WorldModel& w = tinyWorld();
+  const int nF = static_cast<int>(w.feasibleSet().size());
+  for (const char* profile : {"best", "paper"})
+  {
+    JammerLocalizer loc(w, profileByName(profile), w.feasibleSet().cell(0));
+    std::vector<int> cells;
+    for (int i = 0; i < 400; ++i)
+      cells.push_back((i * 53) % nF);
+    stream(loc, w, cells, std::vector<double>(cells.size(), -110.0), 50, profile);
+    EXPECT_TRUE(loc.model().dataStatus().constant_targets || loc.model().scaling().scale == 1.0) << profile;
+    EXPECT_LT((loc.posteriorMean().array() + 110.0).abs().maxCoeff(), 1e-6) << profile;
+  }
+}
+
+TEST(JammerLocalizerRobustness, AReadingEveryTenthOfAMetre)
+{
+  // Along one row of cells, a reading every 0.1 m (20 per 2 m cell), three passes.
+  const world::WorldModel& w = tinyWorld();
+  const world::FeasibleSet& F = w.feasibleSet();
+  const world::GridGeometry& g = w.geometry();
+  JammerLocalizer loc(w, bestProfile(), F.cell(0));
+  const int peak = static_cast<int>(F.size()) / 2;
+  const world::Cell pc = F.cell(peak);
+  long sent = 0;
+  for (int pass = 0; pass < 3; ++pass)
+    for (double x = g.origin_x + 0.05; x < g.origin_x + g.nx * g.resolution; x += 0.1)
+    {
+      world::Reading r;
+      r.x = x;
+      r.y = g.centerY(pc.j) + 0.3 * pass;
+      const world::Cell c = g.cellAt(r.x, r.y);
+      r.rss_dbm = -60.0 - 0.2 * std::abs(c.i - pc.i) + 0.1 * pass;
+      if (loc.addReading(r) != ReadingStatus::kAccepted)
+        continue;
+      ++sent;
+      if (sent % 60 == 0)
+      {
+        loc.update();
+        loc.plan();
+        expectFiniteOutputs(loc, "0.1 m readings after " + std::to_string(sent));
+        ASSERT_FALSE(::testing::Test::HasFailure());
+      }
+    }
+  loc.update();
+  EXPECT_EQ(loc.readings(), sent);
+  EXPECT_GT(sent, 3 * 10 * g.nx - 10);
+  const gp::SurrogateStats st = loc.modelStats();
+  EXPECT_LE(st.cells, g.nx);  // one row of cells (readings off F in buildings included)
+  EXPECT_LE(st.rows, 2 * st.cells);
+  EXPECT_EQ(loc.estimates().boe.cell.j, pc.j);
+}
+
+TEST(JammerLocalizerRobustness, ThirtyThousandReadingsStayBounded)
+{
+  // A random walk over F with a reading per step, 30,000 readings in 120 updates: the model stays within its
+  // bounds, every reading is counted, the outputs stay finite.
+  const world::WorldModel& w = tinyWorld();
+  const world::FeasibleSet& F = w.feasibleSet();
+  const int peak = static_cast<int>(F.size()) / 3;
+  LocalizerParams p = bestProfile();
+  JammerLocalizer loc(w, p, F.cell(0));
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 1.6);
+  std::uniform_int_distribution<int> dir(0, 3);
+  world::Cell c = F.cell(0);
+  const int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
+  long max_rows = 0;
+  for (int i = 1; i <= 30000; ++i)
+  {
+    const int d = dir(rng);
+    const world::Cell next{c.i + di[d], c.j + dj[d]};
+    if (F.contains(next))
+      c = next;
+    const int k = F.indexOf(c);
+    ASSERT_EQ(loc.addReading(at(w, k, bump(w, peak, k) + noise(rng))), ReadingStatus::kAccepted);
+    if (i % 250 == 0)
+    {
+      loc.update();
+      max_rows = std::max(max_rows, loc.modelStats().rows);
+      if (i % 5000 == 0)
+      {
+        loc.plan();
+        expectFiniteOutputs(loc, "random walk after " + std::to_string(i));
+      }
+    }
+  }
+  const gp::SurrogateStats st = loc.modelStats();
+  EXPECT_EQ(st.readings, 30000);
+  EXPECT_EQ(loc.readingCounters().accepted, 30000);
+  EXPECT_EQ(st.regime, gp::Regime::kMerged);
+  EXPECT_LE(max_rows, 2L * p.inducing_max);
+  EXPECT_LE(st.centres, p.inducing_max);
+  EXPECT_LE(st.lml_rows, p.lml_max_cells);
+  EXPECT_EQ(loc.fitFailures(), 0);
 }

@@ -28,9 +28,13 @@ namespace localization
 enum class ReadingStatus
 {
   kAccepted,
-  kRejectedNonFinite,  //!< NaN/inf position, value or variance
+  kRejectedNonFinite,  //!< NaN/inf position, value or variance, a variance <= 0, or |value| > kMaxAbsDbm
   kRejectedOffMap      //!< position outside the grid
 };
+
+/** @brief Largest |rss_dbm| a reading may have [dBm]: no receiver reports more, and squares of much larger values
+ *         overflow the standardisation. */
+constexpr double kMaxAbsDbm = 1000.0;
 
 /** @brief Counters of addReading() outcomes. Readings inside the grid but outside F are accepted and counted. */
 struct ReadingCounters
@@ -39,6 +43,7 @@ struct ReadingCounters
   long rejected_nonfinite = 0;
   long rejected_off_map = 0;
   long outside_feasible = 0;  //!< accepted readings whose cell is not in F (obstacle/courtyard)
+  long gated = 0;             //!< readings update() down-weighted as outliers (LocalizerParams::outlier_gate)
 };
 
 /** @brief A position estimate. */
@@ -53,7 +58,7 @@ struct Estimate
 /** @brief The loop's estimates and credible region after the last update(). */
 struct Estimates
 {
-  Estimate boe;       //!< best observed: the cell of the highest reading so far (D0 included)
+  Estimate boe;       //!< best observed: the cell of the highest reading so far (D0 included; gated outliers not)
   Estimate sme;       //!< surrogate: argmax of the GP mean over F
   Estimate theta;     //!< physics mean's source position (LogDistance mean only)
   /** @brief F indices of the credible region {mu + beta sigma >= max(mu - beta sigma)}; empty without variance. */
@@ -158,7 +163,11 @@ private:
     double y;
     double scale;
     world::Cell cell;
+    bool gated = false;
   };
+
+  /** @brief The outlier gate over the pending readings (LocalizerParams::outlier_gate). */
+  void gateOutliers();
 
   /** @brief The unfitted regressor (two-scale kernel, the configured mean) every cold refit starts from. */
   gp::GpRegressor makeRegressor() const;

@@ -60,6 +60,15 @@ struct LocalizerParams : gp::RefitParams, gp::ModelBounds
   bool floor_noise = false;
   double floor_band_db = 3.2;       //!< [dB]
   double floor_noise_factor = 10.0; //!< [-]
+  /** @brief Outlier gate (a robust likelihood, 0 = off: Gaussian): a reading whose value lies more than outlier_gate
+   *         predictive standard deviations (posterior before its batch, plus the fitted noise) *and* more than
+   *         outlier_gate_db from the posterior mean at its position gets its noise scaled by (nu + z^2) / (nu + 1),
+   *         nu = outlier_dof (one IRLS step of a Student-t likelihood), and does not count for the BOE. The dB margin
+   *         keeps the first reading at a sharp peak (10-20 dB above its neighbours, where the posterior is
+   *         confident) out of the gate. Needs a fitted model: D0 is never gated. [0] */
+  double outlier_gate = 0.0;
+  double outlier_gate_db = 20.0;    //!< [dB]
+  double outlier_dof = 4.0;         //!< nu of the Student-t weight [4]
   // Refit policy: the inherited gp::RefitParams fields restarts, warm_restarts, refit_every, refit_growth,
   // refit_cold, max_fit_iterations, warm_max_fit_iterations (defaults = the paper's), lml_max_cells, applied by
   // gp::RefitPolicy. Model size: the inherited gp::ModelBounds fields exact_max_readings, inducing_max, applied by
