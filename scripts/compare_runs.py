@@ -4,6 +4,9 @@
 
 usage: compare_runs.py METHOD REF_LABEL=DIR [LABEL=DIR ...] [--trials N] [--metric boe_m|sme_m] [--summary]
 
+DIR may be DIR1+DIR2+...: runs of the same configuration with different --seed pooled as one (the trials of
+the k-th directory are renumbered k * 1000000 + t, so give every label its directories in the same seed order).
+
 For each scenario and run: the metric's median / 75th percentile / max over trials at iterations
 0, 10, 20, 30, 40, 60, 80 (those present), the mean of the median curve over all iterations (lower = faster),
 and how many iterations have a median (q75) above the reference's by more than 0.05 m. Only trials present in
@@ -21,11 +24,12 @@ from ablation_table import quantile
 MARKS = (0, 10, 20, 30, 40, 60, 80)
 
 
-def load(path, method, metric):
+def load(paths, method, metric):
     runs = defaultdict(dict)  # scenario -> (trial, iteration) -> value
-    for r in csv.DictReader(open(path + "/iterations.csv")):
-        if r["method"] == method:
-            runs[r["scenario"]][(int(r["trial"]), int(r["iteration"]))] = float(r[metric])
+    for k, path in enumerate(paths.split("+")):
+        for r in csv.DictReader(open(path + "/iterations.csv")):
+            if r["method"] == method:
+                runs[r["scenario"]][(k * 1000000 + int(r["trial"]), int(r["iteration"]))] = float(r[metric])
     return runs
 
 
