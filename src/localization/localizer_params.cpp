@@ -41,8 +41,8 @@ LocalizerParams paperProfile()
 LocalizerParams bestProfile()
 {
   LocalizerParams p;
-  // Zero mean, not the physics mean: on both bundled cities the log-distance theta lands 60-80 m from the jammer
-  // (median) and 3 of 20 munich trials locked onto a secondary peak with it (docs/RESULTS.md, ablation).
+  // Compared on the development scenarios of scripts/make_devmaps.sh, which share no area with the bundled report
+  // scenarios; docs/RESULTS.md ("Scenario roles and the selection protocol") says which value was chosen where.
   p.mean = MeanKind::Zero;
   p.floor_noise = true;
   p.refit_every = 10;
@@ -51,8 +51,6 @@ LocalizerParams bestProfile()
   p.warm_restarts = 1;
   p.warm_max_fit_iterations = 50;
   p.exploit = true;
-  // Local exploitation: chosen on held-out Sionna scenarios (florence, san_francisco, other munich/etoile areas),
-  // not on the bundled evaluation ones: -23 % area under the median BOE curve, no more failed trials.
   p.local_every = 1;
   return p;
 }
