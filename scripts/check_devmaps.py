@@ -15,7 +15,11 @@ import os
 import re
 import sys
 
-import yaml
+try:
+    import yaml
+except ImportError:
+    print("check_devmaps: needs PyYAML (Debian: python3-yaml, in scripts/debian-packages.txt)", file=sys.stderr)
+    sys.exit(2)
 
 
 def bundled_areas(maps_dir):
