@@ -200,15 +200,61 @@ std::vector<IterationRow> runTrial(const ScenarioContext& ctx, const Task& task,
   p.iterations = iterations;
   p.noise_variance_db2 = truth.noiseVariance();
   p.seed = static_cast<unsigned>(splitmix64(trial_seed + 7) & 0xffffffffu);
+  const field::ReceiverNoiseParams& np = options.noise;
+  const bool ar1 = np.model == field::NoiseModel::kAr1;
+  if (ar1)
+    p.noise_variance_db2 = np.sigma_db * np.sigma_db;
   JammerLocalizer loc(ctx.world, p, start);
+  field::ReceiverNoise receiver(np, streamRng(trial_seed, 4), streamRng(trial_seed, 5));
 
-  auto reading = [&](int k) {
-    const world::Cell& c = F.cell(static_cast<std::size_t>(k));
+  // D0 (crowdsourced: other receivers) keeps independent noise; the agent's own receiver gets the noise model.
+  auto readingAt = [&](double x, double y, int k, bool agent) {
     world::Reading r;
-    r.x = g.centerX(c.i);
-    r.y = g.centerY(c.j);
-    r.rss_dbm = truth.sample(k, noise_rng);
+    r.x = x;
+    r.y = y;
+    if (!ar1)
+      r.rss_dbm = truth.sample(k, noise_rng);  // the paper's iid draw, unchanged
+    else
+    {
+      const double expected = truth.floor() ? std::max(truth.value(k), *truth.floor()) : truth.value(k);
+      r.rss_dbm = agent ? receiver.next() + expected
+                        : expected + np.sigma_db * std::normal_distribution<double>(0.0, 1.0)(noise_rng);
+    }
+    if (agent)
+      r.rss_dbm = receiver.outlier(r.rss_dbm);
     loc.addReading(r);
+  };
+  auto reading = [&](int k, bool agent) {
+    const world::Cell& c = F.cell(static_cast<std::size_t>(k));
+    readingAt(g.centerX(c.i), g.centerY(c.j), k, agent);
+  };
+  // Path sensing: a reading every reading_spacing_m along the driven polyline of cell centres (the distance since
+  // the last reading carries over between iterations), or one per cell step.
+  const bool path_sensing = options.sensing == "path" && task.method != "ris";
+  double since_reading = 0.0;
+  auto sensePath = [&](const std::vector<world::Cell>& path) {
+    for (std::size_t i = 1; i < path.size(); ++i)
+    {
+      const world::Cell& a = path[i - 1];
+      const world::Cell& b = path[i];
+      if (options.reading_spacing_m <= 0.0)
+      {
+        reading(F.indexOf(b), true);
+        continue;
+      }
+      const double ax = g.centerX(a.i), ay = g.centerY(a.j), bx = g.centerX(b.i), by = g.centerY(b.j);
+      const double len = std::hypot(bx - ax, by - ay);
+      double at = options.reading_spacing_m - since_reading;  // distance along this segment of the next reading
+      for (; at <= len; at += options.reading_spacing_m)
+      {
+        const double x = ax + (bx - ax) * at / len, y = ay + (by - ay) * at / len;
+        int k = F.indexOf(g.cellAt(x, y));
+        if (k < 0)  // on a corner between cells: the nearer end of the step
+          k = F.indexOf(at < 0.5 * len ? a : b);
+        readingAt(x, y, k, true);
+      }
+      since_reading = len - (at - options.reading_spacing_m);
+    }
   };
 
   std::vector<IterationRow> rows;
@@ -237,12 +283,13 @@ std::vector<IterationRow> runTrial(const ScenarioContext& ctx, const Task& task,
     r.posterior_ms = rounded(t.posterior_ms, 3);
     r.acquisition_ms = iteration == 0 ? 0.0 : rounded(t.acquisition_ms, 3);
     r.plan_ms = iteration == 0 ? 0.0 : rounded(t.plan_ms, 3);
+    r.fit_failures = loc.fitFailures();
     rows.push_back(r);
   };
 
   auto t0 = Clock::now();
   for (int k : d0)
-    reading(k);
+    reading(k, false);
   loc.update();
   record(0, std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), 0);
   for (int n = 1; n <= iterations; ++n)
@@ -250,8 +297,11 @@ std::vector<IterationRow> runTrial(const ScenarioContext& ctx, const Task& task,
     t0 = Clock::now();
     const StepResult s = loc.plan();
     path_m += s.length_m;
-    for (const world::Cell& c : s.waypoints)
-      reading(F.indexOf(c));
+    if (path_sensing)
+      sensePath(s.path);
+    else
+      for (const world::Cell& c : s.waypoints)
+        reading(F.indexOf(c), true);
     loc.update();
     record(n, std::chrono::duration<double, std::milli>(Clock::now() - t0).count(),
            s.exploit ? 1 : (s.local ? 2 : 0));
@@ -519,7 +569,7 @@ void writeTiming(const std::string& path, const std::vector<IterationRow>& rows,
 std::string iterationsHeader()
 {
   return "scenario,method,trial,iteration,n_samples,sme_m,boe_m,path_m,wall_ms,theta_m,kappa,region_m,exploit,stop,"
-         "refit_ms,posterior_ms,acquisition_ms,plan_ms";
+         "refit_ms,posterior_ms,acquisition_ms,plan_ms,fit_failures";
 }
 
 std::string evalUsage()
@@ -541,6 +591,14 @@ OUT/iterations.csv, summary.csv, table.md, timing.md (+ kappa_sweep.csv, figures
 Overrides of the profile (ablation):
   --mean zero|constant|log_distance   --floor-noise on|off      --refit-every K  --refit-growth G  --refit-cold on|off
   --restarts R  --warm-restarts R  --max-fit-iterations N  --warm-max-fit-iterations N
+  --exact-max-readings N  --inducing-max N  --lml-max-cells N   (model bounds)
+Sensing and receiver noise:
+  --sensing waypoints|path   [waypoints]  path: a reading every --reading-spacing M metres [one per cell step] along
+                             the driven path (RIS: b_n at its cells)
+  --noise-model iid|ar1      [iid]  ar1: --noise-sigma DB [4] with --noise-rho R [0.9] per reading along the
+                             agent's readings, plus a per-trial offset of sd --receiver-offset DB [3]
+  --outlier-rate P           [0]  agent readings replaced by +60 dB spikes / -200 dBm (half each)
+  --outlier-gate SD (0 = off)  --outlier-gate-db DB  --outlier-dof NU
   --exploit on|off        --exploit-radius M      --region-beta B
   --local-every K (0 = off)   --local-radius M   --local-patience K (0 = never give up)
   --b0 N  --bn N  --delta STEPS|inf  --lambda-len X  --lambda-info X  --noise-variance DB2 (<=0: scenario's)
@@ -705,6 +763,56 @@ EvalOptions parseEvalArgs(const std::vector<std::string>& args)
       const long k = parseInt(a, value());
       overrides.push_back([k](LocalizerParams& p) { p.warm_max_fit_iterations = static_cast<int>(k); });
     }
+    else if (a == "--sensing")
+    {
+      o.sensing = value();
+      if (o.sensing != "waypoints" && o.sensing != "path")
+        throw EvalUsageError("--sensing: expected waypoints|path, got '" + o.sensing + "'");
+    }
+    else if (a == "--reading-spacing")
+    {
+      o.reading_spacing_m = parseDouble(a, value());
+      if (!(o.reading_spacing_m > 0.0) || !std::isfinite(o.reading_spacing_m))
+        throw EvalUsageError("--reading-spacing: expected metres > 0");
+    }
+    else if (a == "--noise-model")
+    {
+      try
+      {
+        o.noise.model = field::noiseModelFromString(value());
+      }
+      catch (const std::invalid_argument& e)
+      {
+        throw EvalUsageError(std::string("--noise-model: ") + e.what());
+      }
+    }
+    else if (a == "--noise-sigma" || a == "--noise-rho" || a == "--receiver-offset" || a == "--outlier-rate")
+    {
+      const double d = parseDouble(a, value());
+      (a == "--noise-sigma" ? o.noise.sigma_db
+                            : a == "--noise-rho" ? o.noise.rho
+                                                 : a == "--receiver-offset" ? o.noise.offset_sd_db : o.noise.outlier_rate) = d;
+    }
+    else if (a == "--exact-max-readings" || a == "--inducing-max" || a == "--lml-max-cells")
+    {
+      const int k = static_cast<int>(parseInt(a, value()));
+      if (a == "--exact-max-readings")
+        overrides.push_back([k](LocalizerParams& p) { p.exact_max_readings = k; });
+      else if (a == "--inducing-max")
+        overrides.push_back([k](LocalizerParams& p) { p.inducing_max = k; });
+      else
+        overrides.push_back([k](LocalizerParams& p) { p.lml_max_cells = k; });
+    }
+    else if (a == "--outlier-gate" || a == "--outlier-gate-db" || a == "--outlier-dof")
+    {
+      const double d = parseDouble(a, value());
+      if (a == "--outlier-gate")
+        overrides.push_back([d](LocalizerParams& p) { p.outlier_gate = d; });
+      else if (a == "--outlier-gate-db")
+        overrides.push_back([d](LocalizerParams& p) { p.outlier_gate_db = d; });
+      else
+        overrides.push_back([d](LocalizerParams& p) { p.outlier_dof = d; });
+    }
     else if (a == "--exploit")
     {
       const bool b = parseBool(a, value());
@@ -790,6 +898,7 @@ EvalOptions parseEvalArgs(const std::vector<std::string>& args)
   try
   {
     validate(o.params);
+    field::ReceiverNoise(o.noise, std::mt19937(), std::mt19937());  // range checks of the noise settings
   }
   catch (const std::invalid_argument& e)
   {
@@ -872,6 +981,7 @@ std::vector<IterationRow> readIterations(const std::string& path)
     r.posterior_ms = num("posterior_ms", kNaN);
     r.acquisition_ms = num("acquisition_ms", kNaN);
     r.plan_ms = num("plan_ms", kNaN);
+    r.fit_failures = static_cast<int>(num("fit_failures", 0.0));
     rows.push_back(std::move(r));
   }
   return rows;
@@ -904,7 +1014,7 @@ void writeResults(const std::string& out_dir, const std::vector<IterationRow>& r
         << fmt(r.sme_m) << ',' << fmt(r.boe_m) << ',' << fmt(r.path_m) << ',' << fmt(r.wall_ms, 3) << ','
         << fmt(r.theta_m) << ',' << kappaLabel(r.kappa) << ',' << fmt(r.region_m) << ',' << r.exploit << ','
         << r.stop << ',' << fmt(r.refit_ms, 3) << ',' << fmt(r.posterior_ms, 3) << ','
-        << fmt(r.acquisition_ms, 3) << ',' << fmt(r.plan_ms, 3) << "\n";
+        << fmt(r.acquisition_ms, 3) << ',' << fmt(r.plan_ms, 3) << ',' << r.fit_failures << "\n";
   }
   const auto summary = summarize(rows, ranks);
   {

@@ -14,8 +14,8 @@ struct ModelBounds
 {
   /** @brief The exact GP on every reading (ExactGpSurrogate) up to this many readings; beyond, readings are merged
    *         per cell (exact) and the model is bounded by inducing_max. The paper's sampling (35 + 2 x 80 readings)
-   *         stays below it. [400] */
-  int exact_max_readings = 400;
+   *         stays below it. [200] */
+  int exact_max_readings = 200;
   /** @brief Merged regime: the rows of the GP after a rebuild, at most this many cells: every visited cell while
    *         they fit (the exact GP on the readings), else as many centre cells (half at the highest readings, half
    *         by coverage) that absorb the readings of the others with a displacement variance. [300] */

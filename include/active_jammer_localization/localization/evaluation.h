@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "active_jammer_localization/field/receiver_noise.h"
 #include "active_jammer_localization/localization/localizer_params.h"
 
 namespace active_jammer_localization
@@ -29,6 +30,11 @@ struct EvalOptions
   int trials = 100;
   std::string profile = "best";
   LocalizerParams params;              //!< the profile with every override applied
+  /** @brief "waypoints": b_n readings per iteration at the waypoints (the paper); "path": a reading every
+   *         reading_spacing_m along the whole driven path (RIS, which does not drive: b_n at its cells). */
+  std::string sensing = "waypoints";
+  double reading_spacing_m = 0.0;      //!< path sensing: metres between readings; 0 = one per cell step
+  field::ReceiverNoiseParams noise;    //!< receiver noise of the agent's readings (iid: the scenario's sigma^2)
   std::vector<double> kappa_sweep;     //!< non-empty: one run per kappa, iterations cut at at_iteration
   int at_iteration = 30;
   std::uint64_t seed = 1;
@@ -74,6 +80,7 @@ struct IterationRow
   double posterior_ms = 0.0;
   double acquisition_ms = 0.0;
   double plan_ms = 0.0;
+  int fit_failures = 0;  //!< refits so far whose every start failed (the previous hyperparameters stayed)
 };
 
 /** @brief The header of iterations.csv (the contract's 9 columns, then the extras). */
