@@ -38,6 +38,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(assimp REQUIRED)
 find_package(NLopt QUIET)
 find_package(Threads REQUIRED)
+find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(Osmium QUIET)
 find_package(EXPAT QUIET)
 find_package(ZLIB QUIET)
@@ -58,18 +59,23 @@ if(AJL_MSG_FILES OR AJL_SRV_FILES)
 endif()
 
 # Core modules in dependency order: module name, then the core modules it uses.
-set(AJL_MODULES world field gp acquisition planning localization)
+set(AJL_MODULES world field gp acquisition planning localization cli)
 set(AJL_DEPS_world "")
 set(AJL_DEPS_field world)
 set(AJL_DEPS_gp "")
 set(AJL_DEPS_acquisition gp)
 set(AJL_DEPS_planning world)
 set(AJL_DEPS_localization world field gp acquisition planning)
+set(AJL_DEPS_cli "")
+# Modules only the command-line tools link: not part of ${PROJECT_NAME}_core, so neither the ROS library nor the
+# nodes link them, and not exported.
+set(AJL_TOOL_MODULES cli)
 
 set(AJL_CORE_LIBRARIES "")
 foreach(m ${AJL_MODULES})
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${m}/*.cpp)
-  if(_src)
+  list(FIND AJL_TOOL_MODULES ${m} _tool_only)
+  if(_src AND _tool_only EQUAL -1)
     list(APPEND AJL_CORE_LIBRARIES ${PROJECT_NAME}_${m})
   endif()
 endforeach()
@@ -117,6 +123,7 @@ endif()
 set(AJL_EXT_acquisition "")
 set(AJL_EXT_planning ${OMPL_LIBRARIES})
 set(AJL_EXT_localization Threads::Threads)
+set(AJL_EXT_cli Boost::program_options)
 
 foreach(m ${AJL_MODULES})
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${m}/*.cpp)
@@ -142,7 +149,7 @@ foreach(m ${AJL_MODULES})
           RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 endforeach()
 
-# Everything ROS-free in one interface target, for tools and tests that want the whole core.
+# Everything ROS-free the robot side uses (no cli) in one interface target.
 add_library(${PROJECT_NAME}_core INTERFACE)
 target_link_libraries(${PROJECT_NAME}_core INTERFACE ${AJL_CORE_LIBRARIES})
 
@@ -171,13 +178,14 @@ foreach(f ${AJL_NODE_SRC})
   list(APPEND AJL_NODE_TARGETS ${exe})
 endforeach()
 
-# ROS-free command-line tools: src/tools/<exe>.cpp, linked against the core only (they run without a master).
+# ROS-free command-line tools: src/tools/<exe>.cpp, linked against the core and the shared command line only (they
+# run without a master).
 file(GLOB AJL_TOOL_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/*.cpp)
 set(AJL_TOOL_TARGETS "")
 foreach(f ${AJL_TOOL_SRC})
   get_filename_component(exe ${f} NAME_WE)
   add_executable(${exe} ${f})
-  target_link_libraries(${exe} ${PROJECT_NAME}_core)
+  target_link_libraries(${exe} ${PROJECT_NAME}_core ${PROJECT_NAME}_cli)
   list(APPEND AJL_TOOL_TARGETS ${exe})
 endforeach()
 

@@ -26,6 +26,7 @@
   <depend>mrpt2</depend>
   <depend>yaml-cpp</depend>
   <depend>assimp</depend>
+  <depend>boost</depend>
 
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>

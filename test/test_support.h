@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -40,6 +41,30 @@ inline void writeText(const std::string& path, const std::string& text)
 {
   std::ofstream out(path);
   out << text;
+}
+
+/** The whole file as text ("" when it cannot be read). */
+inline std::string readText(const std::string& path)
+{
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/** what() of the exception of type E that f() throws, or "" when it throws none. */
+template <typename E, typename F>
+std::string errorOf(F&& f)
+{
+  try
+  {
+    f();
+  }
+  catch (const E& e)
+  {
+    return e.what();
+  }
+  return "";
 }
 
 }  // namespace ajl_test_support
