@@ -59,17 +59,18 @@ if(AJL_MSG_FILES OR AJL_SRV_FILES)
 endif()
 
 # Core modules in dependency order: module name, then the core modules it uses.
-set(AJL_MODULES world field gp acquisition planning localization cli)
+set(AJL_MODULES world field gp acquisition planning localization cli evaluation)
 set(AJL_DEPS_world "")
 set(AJL_DEPS_field world)
 set(AJL_DEPS_gp "")
 set(AJL_DEPS_acquisition gp)
 set(AJL_DEPS_planning world)
-set(AJL_DEPS_localization world field gp acquisition planning)
+set(AJL_DEPS_localization world gp acquisition planning)
 set(AJL_DEPS_cli "")
+set(AJL_DEPS_evaluation localization field world cli)
 # Modules only the command-line tools link: not part of ${PROJECT_NAME}_core, so neither the ROS library nor the
 # nodes link them, and not exported.
-set(AJL_TOOL_MODULES cli)
+set(AJL_TOOL_MODULES cli evaluation)
 
 set(AJL_CORE_LIBRARIES "")
 foreach(m ${AJL_MODULES})
@@ -95,6 +96,20 @@ foreach(m ${AJL_MODULES})
     file(STRINGS ${f} _bad REGEX "#include [<\"](ros/|tf2_ros/|tf2/|[a-z_]*_msgs/|cv_bridge|mrpt/ros1bridge)")
     if(_bad)
       message(FATAL_ERROR "Core file ${f} includes ROS headers (${_bad}); keep ROS in src/ros.")
+    endif()
+  endforeach()
+endforeach()
+# Ground truth (jammer positions, the true field: field/) and the evaluation's metrics (evaluation/) stay out of
+# reach of the modules that estimate, so that a mistake cannot read the answer (DESIGN.md).
+foreach(m localization gp acquisition planning)
+  file(GLOB_RECURSE _blind_files ${CMAKE_CURRENT_SOURCE_DIR}/src/${m}/*
+       ${CMAKE_CURRENT_SOURCE_DIR}/include/${PROJECT_NAME}/${m}/*)
+  foreach(f ${_blind_files})
+    file(STRINGS ${f} _bad REGEX "#include [<\"](${PROJECT_NAME}/)?(field|evaluation)/")
+    if(_bad)
+      message(FATAL_ERROR "File ${f} of the ${m} module includes a ground-truth header (${_bad}). Jammer positions "
+                          "and the true field are for the field module's simulators and the evaluation's metrics "
+                          "only; the ${m} module must work from readings and the map (world/).")
     endif()
   endforeach()
 endforeach()
@@ -124,6 +139,7 @@ set(AJL_EXT_acquisition "")
 set(AJL_EXT_planning ${OMPL_LIBRARIES})
 set(AJL_EXT_localization Threads::Threads)
 set(AJL_EXT_cli Boost::program_options)
+set(AJL_EXT_evaluation Threads::Threads)
 
 foreach(m ${AJL_MODULES})
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${m}/*.cpp)
@@ -149,7 +165,7 @@ foreach(m ${AJL_MODULES})
           RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 endforeach()
 
-# Everything ROS-free the robot side uses (no cli) in one interface target.
+# Everything ROS-free the robot side uses (no cli, no evaluation) in one interface target.
 add_library(${PROJECT_NAME}_core INTERFACE)
 target_link_libraries(${PROJECT_NAME}_core INTERFACE ${AJL_CORE_LIBRARIES})
 
@@ -179,13 +195,16 @@ foreach(f ${AJL_NODE_SRC})
 endforeach()
 
 # ROS-free command-line tools: src/tools/<exe>.cpp, linked against the core and the shared command line only (they
-# run without a master).
+# run without a master); ajl_eval is the one user of the evaluation module.
 file(GLOB AJL_TOOL_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/*.cpp)
 set(AJL_TOOL_TARGETS "")
 foreach(f ${AJL_TOOL_SRC})
   get_filename_component(exe ${f} NAME_WE)
   add_executable(${exe} ${f})
   target_link_libraries(${exe} ${PROJECT_NAME}_core ${PROJECT_NAME}_cli)
+  if(exe STREQUAL "ajl_eval")
+    target_link_libraries(${exe} ${PROJECT_NAME}_evaluation)
+  endif()
   list(APPEND AJL_TOOL_TARGETS ${exe})
 endforeach()
 
@@ -200,6 +219,14 @@ file(GLOB AJL_PY_SCRIPTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/*.py)
 if(AJL_PY_SCRIPTS)
   catkin_install_python(PROGRAMS ${AJL_PY_SCRIPTS} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
+# ajl_eval finds its plot script at <prefix>/share/<package>/scripts/ (evaluation/plots.h): installed there, and
+# linked to the same place in the devel space so that a sourced devel space works the same way.
+install(PROGRAMS scripts/plot_results.py DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
+set(AJL_DEVEL_PLOT_SCRIPT ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts/plot_results.py)
+file(MAKE_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
+file(REMOVE ${AJL_DEVEL_PLOT_SCRIPT})
+execute_process(COMMAND ${CMAKE_COMMAND} -E create_symlink ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_results.py
+                        ${AJL_DEVEL_PLOT_SCRIPT})
 
 # ---------------------------------------------------------------------------------------------------------------------
 # Tests: test/<module>/test_*.cpp -> one gtest binary per module; test/ros/<name>.test + <name>.cpp -> rostest.

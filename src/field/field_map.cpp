@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "active_jammer_localization/field/field_map.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -10,7 +11,6 @@
 
 #include "active_jammer_localization/world/raster_csv.h"
 #include "active_jammer_localization/world/scenario.h"
-#include "active_jammer_localization/world/world_model.h"
 
 namespace active_jammer_localization
 {
@@ -68,14 +68,33 @@ FieldMap::FieldMap(const world::GridGeometry& geometry, std::vector<std::uint8_t
 }
 
 FieldMap FieldMap::load(const std::string& path, const world::GridGeometry& geometry,
-                        const std::vector<std::uint8_t>& obstacle)
+                        const std::vector<std::uint8_t>& obstacle, NanInFree nan_in_free,
+                        std::optional<double> floor_dbm)
 {
   if (obstacle.size() != geometry.cellCount())
     throw std::invalid_argument("FieldMap::load(" + path + "): obstacle mask size does not match the grid");
   std::vector<double> v = world::readRasterCsv(path, geometry, "rss_dbm", true);
+  double fill = std::numeric_limits<double>::quiet_NaN();
+  if (nan_in_free == NanInFree::kFloor)
+  {
+    // A free cell no ray reached reads as the floor; without a floor, as the weakest value in the file.
+    double lowest = std::numeric_limits<double>::infinity();
+    for (double x : v)
+      if (std::isfinite(x))
+        lowest = std::min(lowest, x);
+    fill = floor_dbm ? *floor_dbm : lowest;
+    if (!std::isfinite(fill))
+      throw world::ScenarioError(path + ": no finite value in the field");
+  }
+  std::size_t filled = 0;
   for (std::size_t k = 0; k < v.size(); ++k)
   {
-    if (obstacle[k] == 0 && !std::isfinite(v[k]))
+    if (obstacle[k] == 0 && !std::isfinite(v[k]) && nan_in_free == NanInFree::kFloor)
+    {
+      v[k] = fill;
+      ++filled;
+    }
+    else if (obstacle[k] == 0 && !std::isfinite(v[k]))
     {
       throw world::ScenarioError(path + ":" + std::to_string(dataLine(path, k)) + ": rss_dbm is '" +
                                  std::to_string(v[k]) +
@@ -83,15 +102,9 @@ FieldMap FieldMap::load(const std::string& path, const world::GridGeometry& geom
                                  " (NaN is allowed only inside obstacles; unreached cells hold the floor)");
     }
   }
-  return FieldMap(geometry, obstacle, std::move(v));
-}
-
-FieldMap FieldMap::fromWorld(const world::WorldModel& world)
-{
-  const world::Scenario& s = world.scenario();
-  if (s.field_path.empty())
-    throw world::ScenarioError("scenario '" + s.name + "' (" + s.directory + ") has no `field`");
-  return load(s.field_path, world.geometry(), world.obstacleMask());
+  FieldMap f(geometry, obstacle, std::move(v));
+  f.filled_cells_ = filled;
+  return f;
 }
 
 void FieldMap::save(const std::string& path) const
@@ -142,17 +155,6 @@ world::Cell FieldMap::argmax(const world::FeasibleSet& feasible) const
     if (rss(feasible.cell(k)) > rss(feasible.cell(best)))
       best = k;
   return feasible.cell(best);
-}
-
-world::Cell FieldMap::argmaxFree() const
-{
-  std::size_t best = values_.size();
-  for (std::size_t k = 0; k < values_.size(); ++k)
-    if (obstacle_[k] == 0 && (best == values_.size() || values_[k] > values_[best]))
-      best = k;
-  if (best == values_.size())
-    throw std::invalid_argument("FieldMap::argmaxFree: no free cell");
-  return geometry_.cellOfLinear(best);
 }
 
 }  // namespace field

@@ -36,40 +36,43 @@ double MeasurementSimulator::expected(const world::Cell& c) const
   return params_.floor_dbm ? std::max(f, *params_.floor_dbm) : f;
 }
 
-Reading MeasurementSimulator::make(double x, double y, const world::Cell& c, std::mt19937& rng) const
+bool MeasurementSimulator::atFloor(const world::Cell& c) const
 {
-  Reading r;
+  const double f = field_->rss(c);  // throws off-map / inside obstacles
+  return params_.floor_dbm && f <= *params_.floor_dbm;
+}
+
+world::Reading MeasurementSimulator::make(double x, double y, const world::Cell& c, std::mt19937& rng) const
+{
+  world::Reading r;
   r.x = x;
   r.y = y;
-  r.cell = c;
-  const double f = field_->rss(c);
-  r.expected_dbm = params_.floor_dbm ? std::max(f, *params_.floor_dbm) : f;
-  r.at_floor = params_.floor_dbm && f <= *params_.floor_dbm;
   r.variance = params_.noise_variance;
-  // y = max(f, floor) + N(0, sigma^2) (DESIGN.md, paper Sec. 2); the floor is applied before the noise.
+  // y = max(f, floor) + N(0, sigma^2) (DESIGN.md, paper Sec. 2); the floor is applied before the noise. A fresh
+  // distribution per reading, so its noise depends only on the generator, not on a value cached by an earlier one.
   std::normal_distribution<double> noise(0.0, std::sqrt(params_.noise_variance));
-  r.rss_dbm = r.expected_dbm + (params_.noise_variance > 0.0 ? noise(rng) : 0.0);
+  r.rss_dbm = expected(c) + (params_.noise_variance > 0.0 ? noise(rng) : 0.0);
   return r;
 }
 
-Reading MeasurementSimulator::readCell(const world::Cell& c)
+world::Reading MeasurementSimulator::readCell(const world::Cell& c)
 {
   return readCell(c, rng_);
 }
 
-Reading MeasurementSimulator::readAt(double x, double y)
+world::Reading MeasurementSimulator::readAt(double x, double y)
 {
   return readAt(x, y, rng_);
 }
 
-Reading MeasurementSimulator::readCell(const world::Cell& c, std::mt19937& rng) const
+world::Reading MeasurementSimulator::readCell(const world::Cell& c, std::mt19937& rng) const
 {
   const world::GridGeometry& g = field_->geometry();
   field_->rss(c);  // validate before touching the generator
-  return make(g.contains(c) ? g.centerX(c.i) : 0.0, g.contains(c) ? g.centerY(c.j) : 0.0, c, rng);
+  return make(g.centerX(c.i), g.centerY(c.j), c, rng);
 }
 
-Reading MeasurementSimulator::readAt(double x, double y, std::mt19937& rng) const
+world::Reading MeasurementSimulator::readAt(double x, double y, std::mt19937& rng) const
 {
   field_->rssAt(x, y);  // validate (off-map, non-finite, obstacle) before touching the generator
   return make(x, y, field_->geometry().cellAt(x, y), rng);

@@ -21,15 +21,12 @@ constexpr double kSpeedOfLight = 299792458.0;  // [m/s]
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
-PropagationParams PropagationParams::fromScenario(const world::Scenario& scenario)
+PropagationParams PropagationParams::fromScenario(const world::Scenario& scenario, const Jammer& jammer)
 {
-  if (!scenario.jammer)
-    throw std::invalid_argument("PropagationParams::fromScenario: scenario '" + scenario.name +
-                                "' has no `jammer`");
   PropagationParams p;
-  p.tx_position = scenario.jammer->position;
-  p.tx_power_dbm = scenario.jammer->tx_power_dbm;
-  p.frequency_hz = scenario.jammer->frequency_hz;
+  p.tx_position = jammer.position;
+  p.tx_power_dbm = jammer.tx_power_dbm;
+  p.frequency_hz = jammer.frequency_hz;
   p.receiver_height_m = scenario.measurement.receiver_height;
   return p;
 }

@@ -7,11 +7,11 @@
 #include <limits>
 #include <stdexcept>
 
+#include "active_jammer_localization/acquisition/normalization.h"
 #include "active_jammer_localization/gp/floor_readings.h"
 #include "active_jammer_localization/gp/log_distance_mean.h"
 #include "active_jammer_localization/gp/mean_function.h"
 #include "active_jammer_localization/gp/two_scale_se_kernel.h"
-#include "active_jammer_localization/localization/metrics.h"
 
 namespace active_jammer_localization
 {
@@ -251,7 +251,7 @@ void JammerLocalizer::computeEstimates()
   Estimates e;
   if (best_reading_ >= 0)
     e.boe = cellEstimate(cell_all_[best_reading_]);
-  const int sme = meanArgmax(mean_);
+  const int sme = static_cast<int>(acquisition::argmax(mean_));
   if (sme >= 0)
     e.sme = cellEstimate(F.cell(sme));
   if (const auto th = gp_.theta())

@@ -11,7 +11,7 @@
 #include <random>
 #include <vector>
 
-#include "active_jammer_localization/field/field_map.h"
+#include "active_jammer_localization/field/ground_truth.h"
 #include "active_jammer_localization/field/measurement_simulator.h"
 #include "active_jammer_localization/ros/field_simulator_node.h"
 #include "active_jammer_localization/world/world_model.h"
@@ -38,7 +38,7 @@ int main(int argc, char** argv)
     ajl::world::WorldParams wp;
     wp.build_octree = false;
     const auto world = ajl::world::WorldModel::load(scenario, wp);
-    auto field = std::make_shared<ajl::field::FieldMap>(ajl::field::FieldMap::fromWorld(world));
+    const ajl::field::FieldMapConstPtr field = ajl::field::GroundTruth::load(world).field();
     ajl::field::MeasurementSimulator sim(
         field, ajl::field::MeasurementParams::fromScenario(world.scenario().measurement),
         static_cast<std::uint64_t>(seed) * 7919u + 1u);

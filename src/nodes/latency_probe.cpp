@@ -16,7 +16,7 @@
 #include <random>
 #include <vector>
 
-#include "active_jammer_localization/field/field_map.h"
+#include "active_jammer_localization/field/ground_truth.h"
 #include "active_jammer_localization/field/measurement_simulator.h"
 #include "active_jammer_localization/ros/field_simulator_node.h"
 #include "active_jammer_localization/world/world_model.h"
@@ -42,7 +42,7 @@ int main(int argc, char** argv)
   pnh.param("seed", seed, seed);
 
   const auto world = ajl::world::WorldModel::load(scenario);
-  auto field = std::make_shared<ajl::field::FieldMap>(ajl::field::FieldMap::fromWorld(world));
+  const ajl::field::FieldMapConstPtr field = ajl::field::GroundTruth::load(world).field();
   ajl::field::MeasurementSimulator sim(field, ajl::field::MeasurementParams::fromScenario(world.scenario().measurement),
                                        static_cast<std::uint64_t>(seed));
 

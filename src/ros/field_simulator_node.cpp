@@ -9,10 +9,11 @@
 #include <stdexcept>
 
 #include "active_jammer_localization/field/field_map.h"
+#include "active_jammer_localization/field/ground_truth.h"
 
 namespace active_jammer_localization
 {
-RssReading toRssReadingMsg(const field::Reading& reading, const std::string& frame_id, const ros::Time& stamp,
+RssReading toRssReadingMsg(const world::Reading& reading, const std::string& frame_id, const ros::Time& stamp,
                            double receiver_z)
 {
   RssReading msg;
@@ -67,17 +68,21 @@ bool FieldSimulatorNode::initialize()
   {
     world::WorldParams wp;
     const world::Scenario s = world::loadScenario(scenario_);
-    const bool use_file = field_source_ == "file" || (field_source_ == "auto" && !s.field_path.empty());
+    field::GroundTruth truth = field::GroundTruth::read(s.file);  // a simulator may see the truth
+    const bool use_file = field_source_ == "file" || (field_source_ == "auto" && !truth.fieldPath().empty());
     wp.build_octree = !use_file;  // the built-in model needs the OctoMap; a field file does not
     world_ = world::WorldModel::fromScenario(s, wp);
+    for (const auto& w : truth.warnings())
+      ROS_WARN_STREAM("field_simulator: " << w);
     if (use_file)
     {
-      f = std::make_shared<field::FieldMap>(field::FieldMap::fromWorld(world_));
-      how = "field " + s.field_path;
+      truth = field::GroundTruth::load(world_);
+      f = truth.field();
+      how = "field " + truth.fieldPath();
     }
     else
     {
-      field::PropagationParams p = field::PropagationParams::fromScenario(s);
+      field::PropagationParams p = field::PropagationParams::fromScenario(s, truth.firstJammer());
       p.path_loss_exponent = builtin_.path_loss_exponent;
       p.wall_loss_db = builtin_.wall_loss_db;
       p.max_walls = builtin_.max_walls;
@@ -127,7 +132,7 @@ bool FieldSimulatorNode::publishOnce()
     return false;
   }
   const double x = t.transform.translation.x, y = t.transform.translation.y;
-  field::Reading r;
+  world::Reading r;
   try
   {
     r = sim_->readAt(x, y);

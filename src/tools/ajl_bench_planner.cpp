@@ -24,6 +24,7 @@
 
 #include "active_jammer_localization/acquisition/acquisition_function.h"
 #include "active_jammer_localization/field/field_map.h"
+#include "active_jammer_localization/field/ground_truth.h"
 #include "active_jammer_localization/gp/gp_regressor.h"
 #include "active_jammer_localization/gp/hyperparameter_fitter.h"
 #include "active_jammer_localization/planning/acquisition_cost_objective.h"
@@ -109,7 +110,7 @@ BenchMap scenarioMap(const Options& opt)
   m.feasible = world::FeasibleSet(m.geometry, m.obstacle);
 
   // Readings: cells drawn uniformly from the scenario's F, y = field + N(0, noise_variance).
-  const field::FieldMap f = field::FieldMap::fromWorld(w);
+  const field::FieldMap& f = *field::GroundTruth::load(w).field();
   const world::FeasibleSet& cf = w.feasibleSet();
   std::mt19937 rng(opt.seed);
   std::uniform_int_distribution<int> pick(0, static_cast<int>(cf.size()) - 1);

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "active_jammer_localization/field/field_map.h"
+#include "active_jammer_localization/field/ground_truth.h"
 #include "active_jammer_localization/field/propagation_model.h"
 #include "active_jammer_localization/world/world_model.h"
 
@@ -133,8 +134,9 @@ int main(int argc, char** argv)
     try
     {
       const world::WorldModel w = world::WorldModel::load(dir);
-      const field::FieldMap truth = field::FieldMap::fromWorld(w);
-      field::PropagationParams p = field::PropagationParams::fromScenario(w.scenario());
+      const field::GroundTruth ground_truth = field::GroundTruth::load(w);
+      const field::FieldMap& truth = *ground_truth.field();
+      field::PropagationParams p = field::PropagationParams::fromScenario(w.scenario(), ground_truth.firstJammer());
       p.path_loss_exponent = gamma;
       p.wall_loss_db = wall_loss;
       p.max_walls = max_walls;

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "active_jammer_localization/field/field_map.h"
+#include "active_jammer_localization/field/ground_truth.h"
 #include "active_jammer_localization/field/propagation_model.h"
 #include "active_jammer_localization/world/world_model.h"
 
@@ -38,9 +39,10 @@ TEST(BundledScenarios, FieldMaximumOverFIsWithin10mOfTheJammer)
   {
     SCOPED_TRACE(name);
     const world::WorldModel w = loadWorld(name, false);
-    const field::FieldMap f = field::FieldMap::fromWorld(w);
-    ASSERT_TRUE(w.scenario().jammer.has_value());
-    const auto& jp = w.scenario().jammer->position;
+    const field::GroundTruth truth = field::GroundTruth::load(w);
+    const field::FieldMap& f = *truth.field();
+    ASSERT_EQ(truth.jammers().size(), 1u);
+    const auto& jp = truth.jammers().front().position;
     const world::Cell c = f.argmax(w.feasibleSet());
     const double d = std::hypot(w.geometry().centerX(c.i) - jp[0], w.geometry().centerY(c.j) - jp[1]);
     EXPECT_LE(d, 10.0);
@@ -53,10 +55,11 @@ TEST(BundledScenarios, FieldsRespectTheFormat)
   {
     SCOPED_TRACE(name);
     const world::WorldModel w = loadWorld(name, false);
-    const field::FieldMap f = field::FieldMap::fromWorld(w);
+    const field::GroundTruth truth = field::GroundTruth::load(w);
+    const field::FieldMap& f = *truth.field();
     ASSERT_TRUE(w.scenario().measurement.floor_dbm.has_value());
     const double floor = *w.scenario().measurement.floor_dbm;
-    const double tx = w.scenario().jammer->tx_power_dbm;
+    const double tx = truth.firstJammer().tx_power_dbm;
     std::size_t at_floor = 0, above = 0;
     for (std::size_t k = 0; k < f.values().size(); ++k)
     {
@@ -78,12 +81,13 @@ TEST(BundledScenarios, BuiltInModelPeaksAtTheJammer)
   // The built-in model through the world's OctoMap: on the small scenario its maximum is at the jammer too.
   const world::WorldModel w = loadWorld("tiny_canyon", true);
   ASSERT_TRUE(w.octree() != nullptr);
-  const field::FieldMap f = field::PropagationModel::makeField(w, field::PropagationParams::fromScenario(w.scenario()));
+  const field::Jammer jammer = field::GroundTruth::read(w.scenario().file).firstJammer();
+  const field::PropagationParams p = field::PropagationParams::fromScenario(w.scenario(), jammer);
+  const field::FieldMap f = field::PropagationModel::makeField(w, p);
   const world::Cell c = f.argmax(w.feasibleSet());
-  const auto& jp = w.scenario().jammer->position;
+  const auto& jp = jammer.position;
   EXPECT_LE(std::hypot(w.geometry().centerX(c.i) - jp[0], w.geometry().centerY(c.j) - jp[1]), 10.0);
   // Behind a building block (seen from the jammer in the canyon) the model is below line of sight at that range.
-  const field::PropagationParams p = field::PropagationParams::fromScenario(w.scenario());
   const field::PropagationModel open(p, nullptr);
   const world::Cell shadow = w.geometry().cellAt(-45.0, -39.0);  // south edge, behind the block at y -36..-8
   ASSERT_TRUE(f.isFree(shadow));

@@ -164,6 +164,29 @@ TEST(FieldMap, NanLineNumberSkipsBlankLines)
   }
 }
 
+TEST(FieldMap, NanInFreeCellsCanReadAsTheFloor)
+{
+  std::vector<std::string> l = lines();
+  l[1] = "-3,11,nan";  // free cell (0, 0)
+  l[3] = "1,11,nan";   // free cell (2, 0)
+  TempDir dir;
+  writeText(dir.file("f.csv"), join(l));
+  EXPECT_THROW(field::FieldMap::load(dir.file("f.csv"), smallGrid(), smallObstacles()), world::ScenarioError);
+  const field::FieldMap floored = field::FieldMap::load(dir.file("f.csv"), smallGrid(), smallObstacles(),
+                                                        field::NanInFree::kFloor, -95.0);
+  EXPECT_DOUBLE_EQ(floored.rss({0, 0}), -95.0);
+  EXPECT_DOUBLE_EQ(floored.rss({2, 0}), -95.0);
+  EXPECT_DOUBLE_EQ(floored.rss({1, 0}), -51.0);  // finite values stay
+  EXPECT_EQ(floored.filledCells(), 2u);
+  // Without a floor: the weakest finite value of the file, -50 - 4 - 30.
+  const field::FieldMap lowest = field::FieldMap::load(dir.file("f.csv"), smallGrid(), smallObstacles(),
+                                                       field::NanInFree::kFloor);
+  EXPECT_DOUBLE_EQ(lowest.rss({0, 0}), -84.0);
+  EXPECT_EQ(lowest.filledCells(), 2u);
+  // Obstacles stay NaN and are not counted.
+  EXPECT_TRUE(std::isnan(lowest.values()[1 * 5 + 2]));
+}
+
 TEST(FieldMap, OffMapAndObstacleRequestsThrow)
 {
   TempDir dir;
@@ -196,7 +219,7 @@ TEST(FieldMap, ConstructorRejectsBadRasters)
   EXPECT_THROW(field::FieldMap(empty, {}, {}), std::invalid_argument);
 }
 
-TEST(FieldMap, ArgmaxOverFeasibleSetAndFreeCells)
+TEST(FieldMap, ArgmaxOverFeasibleSet)
 {
   const world::GridGeometry g = smallGrid();
   std::vector<std::uint8_t> o = smallObstacles();
@@ -210,6 +233,5 @@ TEST(FieldMap, ArgmaxOverFeasibleSetAndFreeCells)
   const world::FeasibleSet fs(g, o);
   ASSERT_FALSE(fs.contains({4, 3}));
   EXPECT_EQ(f.argmax(fs), (world::Cell{1, 0}));
-  EXPECT_EQ(f.argmaxFree(), (world::Cell{4, 3}));
   EXPECT_THROW(f.argmax(world::FeasibleSet()), std::invalid_argument);
 }

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "active_jammer_localization/field/field_map.h"
+#include "active_jammer_localization/field/ground_truth.h"
 #include "active_jammer_localization/world/world_model.h"
 #include "field/field_fixtures.h"
 
@@ -24,14 +25,6 @@ std::string sionnaPython()
 {
   const char* env = std::getenv("AJL_SIONNA_PYTHON");
   return env ? env : std::string(AJL_SOURCE_DIR) + "/.venv-sionna/bin/python";
-}
-
-std::string readAll(const std::string& path)
-{
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 }  // namespace
 
@@ -56,20 +49,21 @@ TEST(GeneratorSmoke, MakesALoadableScenario)
   const std::string cmd = py + " " + AJL_SOURCE_DIR + "/scripts/make_scenario.py --scene simple_street_canyon " +
                           "--out " + out + " --area -60 -20 -20 20 --jammer -45 1 --samples 3e5 --seed 3 > " +
                           dir.file("log.txt") + " 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << readAll(dir.file("log.txt"));
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << ajl_test_support::readText(dir.file("log.txt"));
   for (const char* f : {"scenario.yaml", "heights.csv", "field.csv", "buildings.ply", "preview.png", "README.md"})
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
-  const std::string log = readAll(dir.file("log.txt"));
+  const std::string log = ajl_test_support::readText(dir.file("log.txt"));
   EXPECT_NE(log.find("free-space check"), std::string::npos) << log;
   EXPECT_NE(log.find("free-space check PASS"), std::string::npos) << log;
 
   const world::WorldModel w = world::WorldModel::load(out);
-  const field::FieldMap f = field::FieldMap::fromWorld(w);
+  const field::GroundTruth truth = field::GroundTruth::load(w);
+  const field::FieldMap& f = *truth.field();
   EXPECT_EQ(w.geometry().nx, 20);
   EXPECT_EQ(w.geometry().ny, 20);
   EXPECT_GT(w.obstacleShare(), 0.1);  // the canyon's building blocks are in the area
   const world::Cell c = f.argmax(w.feasibleSet());
-  const auto& jp = w.scenario().jammer->position;
+  const auto& jp = truth.firstJammer().position;
   EXPECT_LE(std::hypot(w.geometry().centerX(c.i) - jp[0], w.geometry().centerY(c.j) - jp[1]), 10.0);
   EXPECT_NEAR(jp[2] - w.groundZ(), 3.0, 0.1);  // jammer 3 m above the ground, off the receiver plane
 }
@@ -87,15 +81,16 @@ TEST(GeneratorSmoke, FollowsSlopedGround)
                           "/field/sloped_ground_scene.xml --out " + out +
                           " --area -40 -30 40 30 --jammer -20 0 --samples 3e5 --seed 3 > " + dir.file("log.txt") +
                           " 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << readAll(dir.file("log.txt"));
-  const std::string log = readAll(dir.file("log.txt"));
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << ajl_test_support::readText(dir.file("log.txt"));
+  const std::string log = ajl_test_support::readText(dir.file("log.txt"));
   EXPECT_NE(log.find("mesh following the ground"), std::string::npos) << log;
   EXPECT_NE(log.find("free-space check PASS"), std::string::npos) << log;
   world::WorldParams wp;
   wp.build_octree = false;
   const world::WorldModel w = world::WorldModel::load(out, wp);
-  const field::FieldMap f = field::FieldMap::fromWorld(w);
-  const auto& jp = w.scenario().jammer->position;
+  const field::GroundTruth truth = field::GroundTruth::load(w);
+  const field::FieldMap& f = *truth.field();
+  const auto& jp = truth.firstJammer().position;
   EXPECT_NEAR(jp[2], 0.1 * -20.0 + 3.0, 0.1);  // z includes the ground elevation at the jammer
   // Heights are above the local ground: the roof (z = 22) over the cell at x = 15 (ground 1.5 m).
   const world::Cell roof = w.geometry().cellAt(15.0, 1.0);

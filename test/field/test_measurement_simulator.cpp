@@ -45,7 +45,7 @@ TEST(MeasurementSimulator, NoiseHasTheConfiguredMeanAndVariance)
   double sum = 0.0, sum2 = 0.0;
   for (int k = 0; k < n; ++k)
   {
-    const field::Reading r = sim.readCell({1, 2});
+    const world::Reading r = sim.readCell({1, 2});
     EXPECT_DOUBLE_EQ(r.variance, 2.5);
     sum += r.rss_dbm;
     sum2 += r.rss_dbm * r.rss_dbm;
@@ -72,13 +72,23 @@ TEST(MeasurementSimulator, SameSeedSameReadings)
     first.push_back(ya);
   }
   EXPECT_TRUE(any_differs);
-  a.reseed(7);
-  for (double y : first)
-    EXPECT_EQ(y, a.readAt(-3.0, 11.0).rss_dbm);
-  // The external-generator overload draws the same sequence from an equally seeded generator.
-  std::mt19937 rng(7);
+  // The external-generator overloads draw the same sequence from an equally seeded generator (the evaluation's
+  // trials rely on it), whichever cells are read.
+  std::mt19937 rng(7), rng2(7);
   for (double y : first)
     EXPECT_EQ(y, a.readAt(-3.0, 11.0, rng).rss_dbm);
+  const world::Cell cell = smallField()->geometry().cellAt(-3.0, 11.0);
+  for (double y : first)
+    EXPECT_EQ(y, a.readCell(cell, rng2).rss_dbm);
+}
+
+TEST(MeasurementSimulator, ReadCellReadsAtTheCellCentre)
+{
+  field::MeasurementSimulator sim(smallField(), params(2.5), 1);
+  const world::Reading r = sim.readCell({3, 1});
+  EXPECT_DOUBLE_EQ(r.x, -4.0 + 3.5 * 2.0);
+  EXPECT_DOUBLE_EQ(r.y, 10.0 + 1.5 * 2.0);
+  EXPECT_DOUBLE_EQ(r.variance, 2.5);
 }
 
 TEST(MeasurementSimulator, FloorIsAppliedBeforeTheNoise)
@@ -89,22 +99,21 @@ TEST(MeasurementSimulator, FloorIsAppliedBeforeTheNoise)
   EXPECT_DOUBLE_EQ(sim.expected({0, 0}), -50.0);
   double sum = 0.0;
   const int n = 20000;
+  EXPECT_TRUE(sim.atFloor({4, 3}));
+  EXPECT_FALSE(sim.atFloor({0, 0}));
   for (int k = 0; k < n; ++k)
-  {
-    const field::Reading r = sim.readCell({4, 3});
-    EXPECT_TRUE(r.at_floor);
-    EXPECT_DOUBLE_EQ(r.expected_dbm, -80.0);
-    sum += r.rss_dbm;
-  }
+    sum += sim.readCell({4, 3}).rss_dbm;
   EXPECT_NEAR(sum / n, -80.0, 5.0 * std::sqrt(1.0 / n));
-  EXPECT_FALSE(sim.readCell({0, 0}).at_floor);
+  // Without a floor nothing is censored.
+  field::MeasurementSimulator open(smallField(), params(1.0), 3);
+  EXPECT_FALSE(open.atFloor({4, 3}));
+  EXPECT_DOUBLE_EQ(open.expected({4, 3}), -84.0);
 }
 
 TEST(MeasurementSimulator, ZeroVarianceGivesTheTrueValue)
 {
   field::MeasurementSimulator sim(smallField(), params(0.0), 1);
-  const field::Reading r = sim.readAt(1.5, 15.5);  // cell (2, 2)
-  EXPECT_EQ(r.cell, (world::Cell{2, 2}));
+  const world::Reading r = sim.readAt(1.5, 15.5);  // cell (2, 2)
   EXPECT_DOUBLE_EQ(r.rss_dbm, -72.0);
   EXPECT_DOUBLE_EQ(r.x, 1.5);
   EXPECT_DOUBLE_EQ(r.y, 15.5);
@@ -119,6 +128,7 @@ TEST(MeasurementSimulator, BadRequestsThrowAndDoNotAdvanceTheGenerator)
   EXPECT_THROW(a.readCell({2, 1}), std::invalid_argument);  // obstacle
   EXPECT_THROW(a.readAt(1.0, 13.0), std::invalid_argument);  // obstacle
   EXPECT_THROW(a.expected({3, 2}), std::invalid_argument);
+  EXPECT_THROW(a.atFloor({3, 2}), std::invalid_argument);
   EXPECT_EQ(a.readCell({0, 0}).rss_dbm, b.readCell({0, 0}).rss_dbm);
 }
 

@@ -116,7 +116,7 @@ TEST(PropagationModel, MakeFieldOnAGrid)
   const field::PropagationModel m(p, nullptr);
   const field::FieldMap f = m.makeField(g, obstacle, 0.0, -60.0);
   EXPECT_TRUE(std::isnan(f.values()[g.linear({15, 10})]));
-  EXPECT_EQ(f.argmaxFree(), g.cellAt(5.0, -7.0));
+  EXPECT_EQ(f.argmax(world::FeasibleSet(g, obstacle)), g.cellAt(5.0, -7.0));
   const world::Cell c{0, 19};
   const double d = std::hypot(std::hypot(g.centerX(c.i) - 5.0, g.centerY(c.j) + 7.0), 1.5);
   EXPECT_NEAR(f.rss(c), std::max(friisDbm(30.0, p.frequency_hz, d), -60.0), 1e-9);
@@ -143,11 +143,12 @@ TEST(PropagationModel, RejectsBadParameters)
   p.wall_loss_db = -3.0;
   EXPECT_THROW(field::PropagationModel(p, nullptr), std::invalid_argument);
   world::Scenario s;
-  EXPECT_THROW(field::PropagationParams::fromScenario(s), std::invalid_argument);
-  s.jammer = world::JammerSpec();
-  s.jammer->position = {1.0, 2.0, 3.0};
+  field::Jammer j;
+  j.position = {1.0, 2.0, 3.0};
+  j.tx_power_dbm = 27.0;
   s.measurement.receiver_height = 1.2;
-  const field::PropagationParams q = field::PropagationParams::fromScenario(s);
+  const field::PropagationParams q = field::PropagationParams::fromScenario(s, j);
   EXPECT_DOUBLE_EQ(q.tx_position[1], 2.0);
+  EXPECT_DOUBLE_EQ(q.tx_power_dbm, 27.0);
   EXPECT_DOUBLE_EQ(q.receiver_height_m, 1.2);
 }

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "active_jammer_localization/localization/jammer_localizer.h"
-#include "active_jammer_localization/localization/metrics.h"
+#include "active_jammer_localization/acquisition/normalization.h"
 
 using namespace active_jammer_localization;
 using namespace active_jammer_localization::localization;
@@ -90,7 +90,7 @@ TEST(JammerLocalizer, BoeIsTheBestReadingAndSmeTheMeanArgmax)
     ASSERT_TRUE(e.boe.valid);
     EXPECT_EQ(e.boe.cell, F.cell(peak));
     ASSERT_TRUE(e.sme.valid);
-    EXPECT_EQ(F.indexOf(e.sme.cell), meanArgmax(loc.posteriorMean()));
+    EXPECT_EQ(F.indexOf(e.sme.cell), acquisition::argmax(loc.posteriorMean()));
     // The surrogate peaks near the bump's top (within 3 cells).
     EXPECT_LE(std::hypot(e.sme.cell.i - F.cell(peak).i, e.sme.cell.j - F.cell(peak).j), 3.0);
     EXPECT_EQ(e.theta.valid, p.mean == MeanKind::LogDistance);

@@ -14,7 +14,7 @@
 #include <cmath>
 #include <random>
 
-#include "active_jammer_localization/field/field_map.h"
+#include "active_jammer_localization/field/ground_truth.h"
 #include "active_jammer_localization/field/measurement_simulator.h"
 #include "active_jammer_localization/world/world_model.h"
 
@@ -32,10 +32,10 @@ TEST(ClosedLoop, EstimateConvergesToTheJammerAndGridsHaveTheScenarioShape)
   std::string prefix;
   pnh.param<std::string>("prefix", prefix, "");
   const auto world = ajl::world::WorldModel::load(scenario);
-  ASSERT_TRUE(world.scenario().jammer.has_value()) << "the scenario has no jammer";
-  const auto jammer = world.scenario().jammer->position;
-  auto field = std::make_shared<ajl::field::FieldMap>(ajl::field::FieldMap::fromWorld(world));
-  ajl::field::MeasurementSimulator sim(field, ajl::field::MeasurementParams::fromScenario(world.scenario().measurement),
+  const ajl::field::GroundTruth truth = ajl::field::GroundTruth::load(world);
+  ASSERT_FALSE(truth.jammers().empty()) << "the scenario has no jammer";
+  const auto jammer = truth.jammers().front().position;
+  ajl::field::MeasurementSimulator sim(truth.field(), ajl::field::MeasurementParams::fromScenario(world.scenario().measurement),
                                        11);
 
   ajl::JammerEstimate::ConstPtr estimate;

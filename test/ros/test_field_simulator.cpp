@@ -13,6 +13,7 @@
 
 #include "active_jammer_localization/RssReading.h"
 #include "active_jammer_localization/field/field_map.h"
+#include "active_jammer_localization/field/ground_truth.h"
 #include "active_jammer_localization/world/world_model.h"
 
 namespace
@@ -58,7 +59,7 @@ TEST(FieldSimulator, PublishesNoisyReadingsAtThePose)
   world::WorldParams wp;
   wp.build_octree = false;
   const world::WorldModel w = world::WorldModel::load(scenario, wp);
-  const field::FieldMap f = field::FieldMap::fromWorld(w);
+  const field::FieldMap& f = *field::GroundTruth::load(w).field();
   const double truth = std::max(f.rssAt(fx, fy), *w.scenario().measurement.floor_dbm);
   ASSERT_THROW(f.rssAt(bx, by), std::invalid_argument);
 

@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-#include "active_jammer_localization/field/field_map.h"
+#include "active_jammer_localization/field/ground_truth.h"
 #include "active_jammer_localization/field/measurement_simulator.h"
 #include "active_jammer_localization/world/world_model.h"
 
@@ -102,9 +102,8 @@ struct Fixture
     pnh.getParam("scenario", scenario);
     pnh.getParam("save_path", save_path);
     world = ajl::world::WorldModel::load(scenario);
-    auto field = std::make_shared<ajl::field::FieldMap>(ajl::field::FieldMap::fromWorld(world));
     sim = std::make_unique<ajl::field::MeasurementSimulator>(
-        field, ajl::field::MeasurementParams::fromScenario(world.scenario().measurement), 7);
+        ajl::field::GroundTruth::load(world).field(), ajl::field::MeasurementParams::fromScenario(world.scenario().measurement), 7);
     broadcastStaticFrames();
     ros::NodeHandle nh;
     pub = nh.advertise<ajl::RssReading>("readings", 100);

@@ -49,13 +49,9 @@ TEST(Scenario, LoadsEveryDocumentedKey)
   EXPECT_DOUBLE_EQ(s.grid.origin_y, -4.0);
   EXPECT_EQ(s.grid.nx, 3);
   EXPECT_EQ(s.grid.ny, 2);
+  EXPECT_EQ(s.file, d.file("scenario.yaml"));
   EXPECT_EQ(s.heights_path, d.file("heights.csv"));
-  EXPECT_EQ(s.field_path, d.file("field.csv"));
   EXPECT_TRUE(s.buildings_path.empty());
-  ASSERT_TRUE(s.jammer.has_value());
-  EXPECT_DOUBLE_EQ(s.jammer->position[2], 3.0);
-  EXPECT_DOUBLE_EQ(s.jammer->tx_power_dbm, 20.0);
-  EXPECT_DOUBLE_EQ(s.jammer->frequency_hz, 1.2e9);
   EXPECT_DOUBLE_EQ(s.measurement.receiver_height, 2.0);
   EXPECT_DOUBLE_EQ(s.measurement.noise_variance, 4.0);
   ASSERT_TRUE(s.measurement.floor_dbm.has_value());
@@ -63,6 +59,19 @@ TEST(Scenario, LoadsEveryDocumentedKey)
   ASSERT_TRUE(s.geo_origin.has_value());
   EXPECT_DOUBLE_EQ((*s.geo_origin)[0], 48.1);
   EXPECT_EQ(s.source, "test");
+  // The ground-truth keys (jammer, field) are known keys, but not the map's: no warning, nothing stored.
+  EXPECT_TRUE(s.warnings.empty());
+}
+
+TEST(Scenario, GroundTruthKeysAreNeitherReadNorWarned)
+{
+  TempDir d;
+  writeText(d.file("heights.csv"), "x,y,height_m\n");
+  // A jammers list and a field that does not even exist: the map loader skips both (field::GroundTruth reads them).
+  writeText(d.file("scenario.yaml"), std::string("format: ajl-scenario/1\n") + kGrid +
+                                         "heights: heights.csv\nfield: missing.csv\n"
+                                         "jammers:\n  - {position: [1, 2, 3]}\n  - {position: oops}\n");
+  const Scenario s = loadScenario(d.path());
   EXPECT_TRUE(s.warnings.empty());
 }
 
@@ -73,7 +82,6 @@ TEST(Scenario, OptionalKeysTakeDocumentedDefaults)
   writeText(d.file("s.yaml"), std::string("format: ajl-scenario/1\n") + kGrid + "heights: heights.csv\n");
   const Scenario s = loadScenario(d.file("s.yaml"));  // explicit YAML path
   EXPECT_EQ(s.frame_id, "map");
-  EXPECT_FALSE(s.jammer.has_value());
   EXPECT_FALSE(s.measurement.floor_dbm.has_value());
   EXPECT_DOUBLE_EQ(s.measurement.noise_variance, 2.5);
   EXPECT_DOUBLE_EQ(s.measurement.receiver_height, 1.5);
@@ -117,10 +125,6 @@ TEST(Scenario, MalformedInputGivesErrorNamingFileAndKey)
        "too large"},
       {std::string("format: ajl-scenario/1\n") + kGrid, "'heights'"},
       {std::string("format: ajl-scenario/1\n") + kGrid + "heights: missing.csv\n", "missing.csv"},
-      {std::string("format: ajl-scenario/1\n") + kGrid + "heights: heights.csv\njammer:\n  tx_power_dbm: 3\n",
-       "jammer.position"},
-      {std::string("format: ajl-scenario/1\n") + kGrid + "heights: heights.csv\njammer: {position: [1, 2]}\n",
-       "jammer.position"},
       {"format: ajl-scenario/1\ngrid: [1, 2\n", "malformed YAML"},
   };
   for (const Case& c : cases)

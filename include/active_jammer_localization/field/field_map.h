@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,13 +13,15 @@
 
 namespace active_jammer_localization
 {
-namespace world
-{
-class WorldModel;
-}
-
 namespace field
 {
+/** @brief What FieldMap::load does with a NaN in a free cell (inf is always a malformed value). */
+enum class NanInFree
+{
+  kReject,  //!< an error naming file and line (the format allows NaN only inside obstacles)
+  kFloor    //!< the floor (or, without one, the lowest finite value of the file), counted in filledCells()
+};
+
 /**
  * @brief The true received jammer power f(x) on the grid G: one value per cell, NaN inside obstacles.
  *
@@ -45,18 +48,16 @@ public:
    * @param[in] path CSV file
    * @param[in] geometry grid the raster must match
    * @param[in] obstacle obstacle mask of the grid (raster order); NaN is accepted only in these cells
+   * @param[in] nan_in_free NaN in a free cell: an error, or the floor (the evaluation's lenient reading)
+   * @param[in] floor_dbm receiver floor [dBm] used by NanInFree::kFloor; absent = lowest finite value
    * @throw world::ScenarioError (a std::runtime_error) naming the file and line: missing file, bad header,
-   *        malformed row, x/y off the grid, too few/many rows, NaN or inf in a free cell
+   *        malformed row, x/y off the grid, too few/many rows, NaN or inf in a free cell (kReject), no finite
+   *        value at all (kFloor without a floor)
    * @throw std::invalid_argument when obstacle.size() != geometry.cellCount()
    */
   static FieldMap load(const std::string& path, const world::GridGeometry& geometry,
-                       const std::vector<std::uint8_t>& obstacle);
-
-  /**
-   * @brief Read the scenario's field (world.scenario().field_path) onto the world's grid and obstacle mask.
-   * @throw world::ScenarioError when the scenario has no field or the file is malformed
-   */
-  static FieldMap fromWorld(const world::WorldModel& world);
+                       const std::vector<std::uint8_t>& obstacle, NanInFree nan_in_free = NanInFree::kReject,
+                       std::optional<double> floor_dbm = std::nullopt);
 
   /** @brief Write `field.csv` (NaN in obstacles). @throw world::ScenarioError when the file cannot be written */
   void save(const std::string& path) const;
@@ -67,6 +68,8 @@ public:
   /** @brief Received power per cell in raster order [dBm]; NaN in obstacles. */
   const std::vector<double>& values() const { return values_; }
   bool empty() const { return values_.empty(); }
+  /** @brief Free cells whose NaN value load() replaced (NanInFree::kFloor); 0 otherwise. */
+  std::size_t filledCells() const { return filled_cells_; }
 
   /** @brief True when c is on the grid and not an obstacle. */
   bool isFree(const world::Cell& c) const
@@ -89,13 +92,11 @@ public:
   /** @brief Cell of F with the highest value (first in F order on ties). @throw std::invalid_argument if F empty */
   world::Cell argmax(const world::FeasibleSet& feasible) const;
 
-  /** @brief Free cell with the highest value. @throw std::invalid_argument when there is none */
-  world::Cell argmaxFree() const;
-
 private:
   world::GridGeometry geometry_;
   std::vector<std::uint8_t> obstacle_;
   std::vector<double> values_;
+  std::size_t filled_cells_ = 0;
 };
 
 using FieldMapPtr = std::shared_ptr<FieldMap>;

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "active_jammer_localization/field/field_map.h"
+#include "active_jammer_localization/world/reading.h"
 #include "active_jammer_localization/world/scenario.h"
 
 namespace active_jammer_localization
@@ -25,23 +26,15 @@ struct MeasurementParams
   static MeasurementParams fromScenario(const world::MeasurementSpec& spec);
 };
 
-/** @brief One simulated reading. */
-struct Reading
-{
-  double x = 0.0;             //!< map-frame x where the reading was asked for [m]
-  double y = 0.0;             //!< map-frame y [m]
-  world::Cell cell;           //!< grid cell of (x, y)
-  double rss_dbm = 0.0;       //!< noisy reading [dBm]
-  double variance = 0.0;      //!< noise variance the reading was drawn with [dB^2]
-  double expected_dbm = 0.0;  //!< max(f(cell), floor), the noise-free reading [dBm]
-  bool at_floor = false;      //!< f(cell) <= floor (a censored reading: the true power is at or below the floor)
-};
-
 /**
- * @brief Noisy RSS readings from a FieldMap, reproducible from a seed.
+ * @brief Noisy RSS readings from a FieldMap, reproducible from a seed: the package's one reading simulator (the
+ *        field_simulator node and the evaluation).
  *
- * The simulator owns an std::mt19937 seeded in the constructor (or reseed()); the const overloads taking an
- * external generator let callers share one generator per trial. Off-map or inside-obstacle requests throw.
+ * A reading is a world::Reading at the requested point (readCell: the cell centre) with
+ * rss_dbm = max(f, floor) + N(0, noise_variance) and variance = noise_variance; one normal draw per reading
+ * (none when the variance is 0). The simulator owns an std::mt19937 seeded in the constructor; the const overloads
+ * taking an external generator let the evaluation give every method of a trial the same sequence of draws.
+ * Off-map or inside-obstacle requests throw before any draw.
  */
 class MeasurementSimulator
 {
@@ -54,30 +47,32 @@ public:
    */
   MeasurementSimulator(FieldMapConstPtr field, const MeasurementParams& params, std::uint32_t seed);
 
-  /** @brief Restart the internal generator: the same seed gives the same reading sequence. */
-  void reseed(std::uint32_t seed) { rng_.seed(seed); }
-
   /**
    * @brief Noise-free reading max(f(c), floor) at a free cell [dBm].
    * @throw std::out_of_range off the grid; std::invalid_argument inside an obstacle
    */
   double expected(const world::Cell& c) const;
+  /**
+   * @brief True when f(c) <= floor: a reading there is censored (the true power is at or below the floor).
+   * @throw as expected()
+   */
+  bool atFloor(const world::Cell& c) const;
 
-  /** @brief Noisy reading at a free cell, drawn from the internal generator. @throw as expected() */
-  Reading readCell(const world::Cell& c);
-  /** @brief Noisy reading at the cell holding map-frame (x, y) [m]. @throw as expected() */
-  Reading readAt(double x, double y);
+  /** @brief Noisy reading at the centre of a free cell, drawn from the internal generator. @throw as expected() */
+  world::Reading readCell(const world::Cell& c);
+  /** @brief Noisy reading at map-frame (x, y) [m] (the value of the cell holding it). @throw as expected() */
+  world::Reading readAt(double x, double y);
 
   /** @brief Same as readCell() with an external generator. @throw as expected() */
-  Reading readCell(const world::Cell& c, std::mt19937& rng) const;
+  world::Reading readCell(const world::Cell& c, std::mt19937& rng) const;
   /** @brief Same as readAt() with an external generator. @throw as expected() */
-  Reading readAt(double x, double y, std::mt19937& rng) const;
+  world::Reading readAt(double x, double y, std::mt19937& rng) const;
 
   const MeasurementParams& params() const { return params_; }
   const FieldMap& field() const { return *field_; }
 
 private:
-  Reading make(double x, double y, const world::Cell& c, std::mt19937& rng) const;
+  world::Reading make(double x, double y, const world::Cell& c, std::mt19937& rng) const;
 
   FieldMapConstPtr field_;
   MeasurementParams params_;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "active_jammer_localization/field/field_map.h"
+#include "active_jammer_localization/field/ground_truth.h"
 #include "active_jammer_localization/world/grid_geometry.h"
 #include "active_jammer_localization/world/scenario.h"
 
@@ -44,11 +45,8 @@ struct PropagationParams
   int max_walls = 3;                                    //!< walls beyond this add no further loss
   double receiver_height_m = 1.5;                       //!< receiver above ground [m]
 
-  /**
-   * @brief Jammer position, power, frequency and receiver height from a scenario; the rest stays default.
-   * @throw std::invalid_argument when the scenario has no jammer
-   */
-  static PropagationParams fromScenario(const world::Scenario& scenario);
+  /** @brief Position, power and frequency of a true jammer, receiver height of the scenario; the rest default. */
+  static PropagationParams fromScenario(const world::Scenario& scenario, const Jammer& jammer);
 };
 
 /**

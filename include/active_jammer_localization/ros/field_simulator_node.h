@@ -13,12 +13,13 @@
 #include "active_jammer_localization/RssReading.h"
 #include "active_jammer_localization/field/measurement_simulator.h"
 #include "active_jammer_localization/field/propagation_model.h"
+#include "active_jammer_localization/world/reading.h"
 #include "active_jammer_localization/world/world_model.h"
 
 namespace active_jammer_localization
 {
 /** @brief Convert a core reading to the ROS message (position z = receiver height above ground_z). */
-RssReading toRssReadingMsg(const field::Reading& reading, const std::string& frame_id, const ros::Time& stamp,
+RssReading toRssReadingMsg(const world::Reading& reading, const std::string& frame_id, const ros::Time& stamp,
                            double receiver_z);
 
 /**

@@ -14,14 +14,6 @@ namespace active_jammer_localization
 {
 namespace world
 {
-/** @brief Ground-truth jammer of a scenario (used only for simulation and metrics). */
-struct JammerSpec
-{
-  std::array<double, 3> position{{0.0, 0.0, 0.0}};  //!< map frame [m]; z includes ground elevation
-  double tx_power_dbm = 30.0;                         //!< [dBm]
-  double frequency_hz = 1575.42e6;                    //!< [Hz], GPS L1 by default
-};
-
 /** @brief How readings are taken in a scenario. */
 struct MeasurementSpec
 {
@@ -31,19 +23,22 @@ struct MeasurementSpec
 };
 
 /**
- * @brief Contents of an `ajl-scenario/1` scenario.yaml (SCENARIO_FORMAT.md), paths resolved to absolute.
+ * @brief The map the robot knows, from an `ajl-scenario/1` scenario.yaml (SCENARIO_FORMAT.md), paths resolved to
+ *        absolute: grid, frame, building model, heights and the measurement spec.
+ *
+ * The ground truth of the same file (`jammer` / `jammers`, `field`) is not here: field::GroundTruth reads it, and
+ * only simulators and metrics take that type (DESIGN.md), so the localizer cannot read the answer.
  */
 struct Scenario
 {
+  std::string file;              //!< absolute path of the scenario.yaml
   std::string directory;         //!< absolute directory of scenario.yaml
   std::string name;
   std::string frame_id = "map";
   GridGeometry grid;
   std::string buildings_path;    //!< absolute path or empty
   std::string heights_path;      //!< absolute path or empty
-  std::string field_path;        //!< absolute path or empty
   std::optional<std::array<double, 2>> geo_origin;  //!< [lat, lon] in degrees, for .osm buildings
-  std::optional<JammerSpec> jammer;
   MeasurementSpec measurement;
   std::string source;
   std::vector<std::string> warnings;  //!< e.g. unknown keys, ignored
@@ -63,7 +58,8 @@ public:
  * @brief Read an `ajl-scenario/1` scenario.yaml (SCENARIO_FORMAT.md).
  *
  * Only the YAML is parsed here; rasters and meshes are read by WorldModel. Referenced files must exist.
- * Unknown keys are ignored and listed in Scenario::warnings.
+ * Unknown keys are ignored and listed in Scenario::warnings; the ground-truth keys (`jammer`, `jammers`, `field`)
+ * are skipped without a warning (field::GroundTruth reads them).
  * @param[in] dir_or_yaml scenario directory (containing scenario.yaml) or the path of the YAML file itself
  * @return the scenario with all paths made absolute
  * @throw ScenarioError on a missing file, malformed YAML, a wrong `format`, a missing required key or a

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "active_jammer_localization/localization/metrics.h"
+#include "active_jammer_localization/evaluation/metrics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,29 +7,25 @@
 
 namespace active_jammer_localization
 {
-namespace localization
+namespace evaluation
 {
-int bestObservedIndex(const std::vector<double>& readings)
+double nearestJammerDistance(const std::vector<field::Jammer>& jammers, double x, double y)
 {
-  int best = -1;
-  for (std::size_t i = 0; i < readings.size(); ++i)
-    if (std::isfinite(readings[i]) && (best < 0 || readings[i] > readings[best]))
-      best = static_cast<int>(i);
+  double best = std::numeric_limits<double>::quiet_NaN();
+  for (const field::Jammer& j : jammers)
+  {
+    const double d = std::hypot(x - j.position[0], y - j.position[1]);
+    if (!(d >= best))  // also takes the first one (best is NaN)
+      best = d;
+  }
   return best;
 }
 
-int meanArgmax(const Eigen::VectorXd& mean)
+double estimateError(const localization::Estimate& estimate, const std::vector<field::Jammer>& jammers)
 {
-  int best = -1;
-  for (Eigen::Index i = 0; i < mean.size(); ++i)
-    if (std::isfinite(mean[i]) && (best < 0 || mean[i] > mean[best]))
-      best = static_cast<int>(i);
-  return best;
-}
-
-double cellError(const world::GridGeometry& geometry, const world::Cell& c, double jammer_x, double jammer_y)
-{
-  return std::hypot(geometry.centerX(c.i) - jammer_x, geometry.centerY(c.j) - jammer_y);
+  if (!estimate.valid)
+    return std::numeric_limits<double>::quiet_NaN();
+  return nearestJammerDistance(jammers, estimate.x, estimate.y);
 }
 
 double quantile(std::vector<double> values, double q)
@@ -55,5 +51,5 @@ Quantiles quantiles(const std::vector<double>& values)
   return out;
 }
 
-}  // namespace localization
+}  // namespace evaluation
 }  // namespace active_jammer_localization

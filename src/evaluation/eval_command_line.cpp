@@ -1,0 +1,277 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "active_jammer_localization/evaluation/eval_command_line.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "active_jammer_localization/cli/command_line.h"
+#include "active_jammer_localization/evaluation/evaluation.h"
+#include "active_jammer_localization/planning/sampling_strategy.h"
+
+namespace active_jammer_localization
+{
+namespace evaluation
+{
+namespace po = boost::program_options;
+
+namespace
+{
+const char* const kSynopsis =
+    "ajl_eval --scenario DIR [--scenario DIR ...] --out OUT [options]\n"
+    "       ajl_eval --merge OUT IN1 IN2 ... [--no-plots]";
+const char* const kAbout =
+    "Runs the headless evaluation (no ROS master): trials x iterations of the BO loop per scenario and method, and\n"
+    "writes OUT/iterations.csv, summary.csv, table.md, timing.md (+ kappa_sweep.csv, figures). Exit code 2 on a bad\n"
+    "command line or an unreadable input, 1 on another failure.";
+
+void checkMethods(const std::string& list)
+{
+  const std::vector<std::string> methods = cli::splitList(list);
+  if (methods.empty())
+    throw cli::UsageError("--methods: empty list");
+  const auto check = cli::oneOf("--methods", planning::samplingStrategyNames());
+  for (const std::string& m : methods)
+    check(m);
+}
+
+cli::CommandLine commandLine()
+{
+  cli::CommandLine cl(kSynopsis, kAbout);
+  cl.options().add_options()
+      ("scenario", po::value<std::vector<std::string>>()->composing()->value_name("DIR"),
+       "ajl-scenario/1 directory or scenario.yaml (repeatable; comma lists allowed)")
+      ("methods", po::value<std::string>()->default_value("aucb,aucb_inf,rm,ris")->value_name("LIST")
+                      ->notifier(checkMethods),
+       "comma list of aucb, aucb_inf, rm, ris")
+      ("trials", po::value<int>()->default_value(100)->value_name("N")->notifier(cli::atLeast("--trials", 1)),
+       "trials per scenario and method")
+      ("profile", po::value<std::string>()->default_value("best")->value_name("best|paper")
+                      ->notifier(cli::oneOf("--profile", {"best", "paper"})),
+       "settings: ours (best) or the paper's exact configuration")
+      ("seed", po::value<std::uint64_t>()->default_value(std::uint64_t{1})->value_name("S"),
+       "run seed; trial t's seed (start cell, D0, noise) is a hash of (S, t)")
+      ("kappa-sweep", po::value<std::string>()->value_name("LIST"),
+       "one run per kappa, e.g. 0.1,0.5,1,2,3,5,10, each stopped at --at-iteration")
+      ("at-iteration", po::value<int>()->default_value(30)->value_name("N")
+                           ->notifier(cli::atLeast("--at-iteration", 0)),
+       "last iteration of a kappa sweep")
+      ("jobs", po::value<int>()->default_value(1)->value_name("N")->notifier(cli::atLeast("--jobs", 0)),
+       "threads; 0 = all cores (results do not depend on it)")
+      ("shard", po::value<std::string>()->value_name("i/N"),
+       "run the trials t with t % N == i-1 (1 <= i <= N); merge the shards with --merge");
+
+  cl.group("Output").add_options()
+      ("out", po::value<std::string>()->value_name("OUT"), "result directory (required unless --merge)")
+      ("merge", po::value<std::vector<std::string>>()->multitoken()->value_name("OUT IN..."),
+       "merge the result directories IN... into OUT (no trials run)")
+      ("no-plots", po::bool_switch(), "do not run plot_results.py")
+      ("no-progress", po::bool_switch(), "no progress bar on stderr")
+      ("plot-script", po::value<std::string>()->value_name("FILE"),
+       "plot_results.py to run (default: $AJL_PLOT_SCRIPT, else the package's share/.../scripts/ in "
+       "CMAKE_PREFIX_PATH, ROS_PACKAGE_PATH or this program's prefix)");
+
+  cl.group("Overrides of the profile (ablation; default: the profile's value)").add_options()
+      ("iterations", po::value<int>()->value_name("N")->notifier(cli::atLeast("--iterations", 0)),
+       "BO iterations per trial [80]")
+      ("kappa", po::value<double>()->value_name("K")->notifier(cli::atLeast("--kappa", 0.0)), "UCB kappa [2]")
+      ("mean", po::value<std::string>()->value_name("zero|constant|log_distance")
+                   ->notifier(cli::oneOf("--mean", {"zero", "constant", "log_distance"})),
+       "GP prior mean")
+      ("floor-noise", po::value<cli::OnOff>()->value_name("on|off"), "larger noise for readings at the floor")
+      ("refit-every", po::value<int>()->value_name("K")->notifier(cli::atLeast("--refit-every", 1)),
+       "refit the hyperparameters at least every K-th update")
+      ("refit-growth", po::value<double>()->value_name("G")->notifier(cli::atLeast("--refit-growth", 0.0)),
+       "also refit when the data grew by this fraction (0 = off)")
+      ("refit-cold", po::value<cli::OnOff>()->value_name("on|off"), "refits start from the initial hyperparameters")
+      ("restarts", po::value<int>()->value_name("R")->notifier(cli::atLeast("--restarts", 0)),
+       "random restarts of a cold fit")
+      ("warm-restarts", po::value<int>()->value_name("R")->notifier(cli::atLeast("--warm-restarts", 0)),
+       "random restarts of a warm refit")
+      ("max-fit-iterations", po::value<int>()->value_name("N")->notifier(cli::atLeast("--max-fit-iterations", 1)),
+       "L-BFGS-B iterations per start of a cold fit")
+      ("warm-max-fit-iterations", po::value<int>()->value_name("N")
+                                      ->notifier(cli::atLeast("--warm-max-fit-iterations", 1)),
+       "L-BFGS-B iterations per start of a warm refit")
+      ("exploit", po::value<cli::OnOff>()->value_name("on|off"), "exploitation step")
+      ("exploit-radius", po::value<double>()->value_name("M")->notifier(cli::atLeast("--exploit-radius", 0.0)),
+       "exploitation disc radius [m]")
+      ("region-beta", po::value<double>()->value_name("B")->notifier(cli::atLeast("--region-beta", 0.0)),
+       "credible region beta")
+      ("local-every", po::value<int>()->value_name("K")->notifier(cli::atLeast("--local-every", 0)),
+       "local exploitation every K-th plan (0 = off)")
+      ("local-radius", po::value<double>()->value_name("M")->notifier(cli::atLeast("--local-radius", 0.0)),
+       "local exploitation radius [m]")
+      ("local-patience", po::value<int>()->value_name("K")->notifier(cli::atLeast("--local-patience", 0)),
+       "give a peak up after K local steps without a new best reading (0 = never)")
+      ("b0", po::value<int>()->value_name("N")->notifier(cli::atLeast("--b0", 0)), "crowdsourced readings in D0")
+      ("bn", po::value<int>()->value_name("N")->notifier(cli::atLeast("--bn", 1)), "readings per iteration")
+      ("delta", po::value<double>()->value_name("STEPS|inf")->notifier(cli::atLeast("--delta", 1.0)),
+       "A-UCB* budget per iteration [grid steps]")
+      ("lambda-len", po::value<double>()->value_name("X")->notifier(cli::notNan("--lambda-len")),
+       "edge cost length weight [1/m] (> lambda-info)")
+      ("lambda-info", po::value<double>()->value_name("X")->notifier(cli::atLeast("--lambda-info", 0.0)),
+       "edge cost acquisition weight [1/m]")
+      ("noise-variance", po::value<double>()->value_name("DB2")->notifier(cli::notNan("--noise-variance")),
+       "simulated and nominal noise variance [dB^2]; <= 0 = the scenario's")
+      ("acquisition", po::value<std::string>()->value_name("ucb|ei|pi|thompson")
+                          ->notifier(cli::oneOf("--acquisition", {"ucb", "ei", "pi", "thompson"})),
+       "acquisition function")
+      ("connectivity", po::value<int>()->value_name("4|8")->notifier([](const int& c) {
+         if (c != 4 && c != 8)
+           throw cli::UsageError("--connectivity must be 4 or 8 (got " + std::to_string(c) + ")");
+       }),
+       "grid connectivity of the paths");
+
+  return cl;
+}
+
+template <typename T>
+void override(const po::variables_map& vm, const char* name, T& target)
+{
+  if (vm.count(name))
+    target = vm[name].as<T>();
+}
+
+void overrideSwitch(const po::variables_map& vm, const char* name, bool& target)
+{
+  if (vm.count(name))
+    target = vm[name].as<cli::OnOff>().value;
+}
+
+void parseShard(const std::string& v, EvalOptions& o)
+{
+  const auto slash = v.find('/');
+  if (slash == std::string::npos)
+    throw cli::UsageError("--shard: expected i/N, got '" + v + "'");
+  try
+  {
+    std::size_t a = 0, b = 0;
+    const std::string i = v.substr(0, slash), n = v.substr(slash + 1);
+    o.shard_index = std::stoi(i, &a);
+    o.shard_count = std::stoi(n, &b);
+    if (a != i.size() || b != n.size())
+      throw std::invalid_argument(v);
+  }
+  catch (const std::exception&)
+  {
+    throw cli::UsageError("--shard: expected i/N with integers, got '" + v + "'");
+  }
+  if (o.shard_count < 1 || o.shard_index < 1 || o.shard_index > o.shard_count)
+    throw cli::UsageError("--shard: need 1 <= i <= N, got '" + v + "'");
+}
+}  // namespace
+
+std::string evalHelp()
+{
+  return commandLine().help();
+}
+
+EvalOptions parseEvalArgs(const std::vector<std::string>& args)
+{
+  po::variables_map vm;
+  std::ostringstream help;  // evalMain prints it
+  EvalOptions o;
+  if (!commandLine().parse(args, help, vm))
+  {
+    o.help = true;
+    return o;
+  }
+  if (vm.count("scenario"))
+    o.scenarios = cli::splitLists(vm["scenario"].as<std::vector<std::string>>());
+  o.methods = cli::splitList(vm["methods"].as<std::string>());
+  o.trials = vm["trials"].as<int>();
+  o.profile = vm["profile"].as<std::string>();
+  o.seed = vm["seed"].as<std::uint64_t>();
+  o.at_iteration = vm["at-iteration"].as<int>();
+  const int jobs = vm["jobs"].as<int>();
+  o.jobs = jobs == 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : jobs;
+  if (vm.count("kappa-sweep"))
+  {
+    o.kappa_sweep = cli::parseNumberList("--kappa-sweep", vm["kappa-sweep"].as<std::string>());
+    for (double k : o.kappa_sweep)
+      if (!std::isfinite(k) || k < 0.0)
+        throw cli::UsageError("--kappa-sweep: each kappa must be finite and >= 0, got " + cli::valueText(k));
+  }
+  if (vm.count("shard"))
+    parseShard(vm["shard"].as<std::string>(), o);
+  override(vm, "out", o.out);
+  if (vm.count("merge"))
+  {
+    const auto& m = vm["merge"].as<std::vector<std::string>>();
+    if (m.size() < 2)
+      throw cli::UsageError("--merge OUT IN1 [IN2 ...]: no input directories");
+    if (vm.count("out"))
+      throw cli::UsageError("--merge OUT IN...: OUT is --merge's first value; drop --out");
+    o.out = m.front();
+    o.merge_inputs.assign(m.begin() + 1, m.end());
+  }
+  o.plots = !vm["no-plots"].as<bool>();
+  o.progress = !vm["no-progress"].as<bool>();
+  override(vm, "plot-script", o.plot_script);
+  std::error_code ec;
+  if (!o.plot_script.empty() && !std::filesystem::is_regular_file(o.plot_script, ec))
+    throw cli::UsageError("--plot-script: no file '" + o.plot_script + "'");
+
+  localization::LocalizerParams& p = o.params;
+  p = localization::profileByName(o.profile);
+  override(vm, "iterations", p.iterations);
+  override(vm, "kappa", p.kappa);
+  if (vm.count("mean"))
+    p.mean = localization::meanKindFromString(vm["mean"].as<std::string>());
+  overrideSwitch(vm, "floor-noise", p.floor_noise);
+  override(vm, "refit-every", p.refit_every);
+  override(vm, "refit-growth", p.refit_growth);
+  overrideSwitch(vm, "refit-cold", p.refit_cold);
+  override(vm, "restarts", p.restarts);
+  override(vm, "warm-restarts", p.warm_restarts);
+  override(vm, "max-fit-iterations", p.max_fit_iterations);
+  override(vm, "warm-max-fit-iterations", p.warm_max_fit_iterations);
+  overrideSwitch(vm, "exploit", p.exploit);
+  override(vm, "exploit-radius", p.exploit_radius_m);
+  override(vm, "region-beta", p.region_beta);
+  override(vm, "local-every", p.local_every);
+  override(vm, "local-radius", p.local_radius_m);
+  override(vm, "local-patience", p.local_patience);
+  override(vm, "b0", p.initial_readings);
+  override(vm, "bn", p.readings_per_iteration);
+  override(vm, "delta", p.budget_steps);
+  override(vm, "lambda-len", p.lambda_len);
+  override(vm, "lambda-info", p.lambda_info);
+  override(vm, "noise-variance", p.noise_variance_db2);
+  override(vm, "acquisition", p.acquisition);
+  override(vm, "connectivity", p.connectivity);
+  try
+  {
+    localization::validate(p);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw cli::UsageError(e.what());
+  }
+  if (o.out.empty())
+    throw cli::UsageError("--out OUT is required");
+  if (o.merge_inputs.empty() && o.scenarios.empty())
+    throw cli::UsageError("--scenario DIR is required");
+  return o;
+}
+
+int evalMain(const std::vector<std::string>& args, std::ostream& out, std::ostream& err)
+{
+  return cli::run("ajl_eval", err, [&]() {
+    const EvalOptions o = parseEvalArgs(args);
+    if (o.help)
+    {
+      out << evalHelp();
+      return cli::kExitOk;
+    }
+    runEvaluation(o, err);
+    return cli::kExitOk;
+  });
+}
+
+}  // namespace evaluation
+}  // namespace active_jammer_localization

@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "active_jammer_localization/evaluation/trial_runner.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "active_jammer_localization/evaluation/metrics.h"
+#include "active_jammer_localization/localization/jammer_localizer.h"
+
+namespace active_jammer_localization
+{
+namespace evaluation
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+std::uint64_t splitmix64(std::uint64_t x)
+{
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+double msSince(Clock::time_point t0)
+{
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+}  // namespace
+
+std::uint64_t trialSeed(std::uint64_t run_seed, int trial)
+{
+  return splitmix64(run_seed ^ splitmix64(static_cast<std::uint64_t>(trial) + 1));
+}
+
+std::mt19937 trialStream(std::uint64_t trial_seed, TrialStream stream)
+{
+  std::seed_seq seq{static_cast<unsigned>(trial_seed & 0xffffffffu), static_cast<unsigned>(trial_seed >> 32),
+                    static_cast<unsigned>(stream)};
+  return std::mt19937(seq);
+}
+
+TrialRunner::TrialRunner(const EvalScenario& scenario, const localization::LocalizerParams& params,
+                         std::uint64_t run_seed, int iterations)
+  : scenario_(scenario), params_(params), run_seed_(run_seed), iterations_(iterations)
+{
+}
+
+std::vector<IterationRow> TrialRunner::run(const TrialTask& task) const
+{
+  const world::FeasibleSet& F = scenario_.world.feasibleSet();
+  const field::MeasurementSimulator& sim = *scenario_.simulator;
+  const std::vector<field::Jammer>& jammers = scenario_.truth.jammers();
+  const std::uint64_t seed = trialSeed(run_seed_, task.trial);
+  std::mt19937 start_rng = trialStream(seed, TrialStream::kStart);
+  std::mt19937 d0_rng = trialStream(seed, TrialStream::kD0);
+  std::mt19937 noise_rng = trialStream(seed, TrialStream::kNoise);
+
+  const int nF = static_cast<int>(F.size());
+  const world::Cell start = F.cell(std::uniform_int_distribution<int>(0, nF - 1)(start_rng));
+  // D0: distinct cells uniform from F (with replacement only when b0 > |F|).
+  const int b0 = params_.initial_readings;
+  std::vector<int> d0;
+  if (b0 <= nF)
+  {
+    std::vector<int> idx(nF);
+    std::iota(idx.begin(), idx.end(), 0);
+    for (int i = 0; i < b0; ++i)
+    {
+      const int j = std::uniform_int_distribution<int>(i, nF - 1)(d0_rng);
+      std::swap(idx[i], idx[j]);
+      d0.push_back(idx[i]);
+    }
+  }
+  else
+  {
+    for (int i = 0; i < b0; ++i)
+      d0.push_back(std::uniform_int_distribution<int>(0, nF - 1)(d0_rng));
+  }
+
+  localization::LocalizerParams p = params_;
+  p.strategy = task.method;
+  p.kappa = task.kappa;
+  p.iterations = iterations_;
+  p.noise_variance_db2 = sim.params().noise_variance;
+  p.seed = static_cast<unsigned>(splitmix64(seed + 7) & 0xffffffffu);
+  localization::JammerLocalizer loc(scenario_.world, p, start);
+
+  auto measure = [&](const world::Cell& c, int iteration) {
+    world::Reading r = sim.readCell(c, noise_rng);
+    // The simulated receiver reports no variance: the localizer takes its nominal noise, the simulator's.
+    r.variance = std::numeric_limits<double>::quiet_NaN();
+    r.time = iteration;
+    loc.addReading(r);
+  };
+
+  std::vector<IterationRow> rows;
+  rows.reserve(static_cast<std::size_t>(iterations_) + 1);
+  double path_m = 0.0;
+  auto record = [&](int iteration, double wall_ms, int exploit) {
+    const localization::Estimates& e = loc.estimates();
+    const localization::StageTimes& t = loc.stageTimes();
+    IterationRow r;
+    r.scenario = scenario_.name;
+    r.method = task.label;
+    r.trial = task.trial;
+    r.iteration = iteration;
+    r.n_samples = loc.readings();
+    r.sme_m = roundFixed(estimateError(e.sme, jammers), 4);
+    r.boe_m = roundFixed(estimateError(e.boe, jammers), 4);
+    r.theta_m = roundFixed(estimateError(e.theta, jammers), 4);
+    r.path_m = roundFixed(path_m, 4);
+    r.wall_ms = roundFixed(wall_ms, 3);
+    r.kappa = task.kappa;
+    r.region_m = roundFixed(e.region_radius_m, 4);
+    r.exploit = exploit;
+    r.stop = e.stop ? 1 : 0;
+    r.refit_ms = roundFixed(t.refit_ms, 3);
+    r.posterior_ms = roundFixed(t.posterior_ms, 3);
+    r.acquisition_ms = iteration == 0 ? 0.0 : roundFixed(t.acquisition_ms, 3);
+    r.plan_ms = iteration == 0 ? 0.0 : roundFixed(t.plan_ms, 3);
+    rows.push_back(r);
+  };
+
+  auto t0 = Clock::now();
+  for (int k : d0)
+    measure(F.cell(static_cast<std::size_t>(k)), 0);
+  loc.update();
+  record(0, msSince(t0), 0);
+  for (int n = 1; n <= iterations_; ++n)
+  {
+    t0 = Clock::now();
+    const localization::StepResult s = loc.plan();
+    path_m += s.length_m;
+    for (const world::Cell& c : s.waypoints)
+      measure(c, n);
+    loc.update();
+    // exploit column: 0 = acquisition target, 1 = exploitation step, 2 = local exploitation step.
+    record(n, msSince(t0), s.exploit ? 1 : (s.local ? 2 : 0));
+  }
+  return rows;
+}
+
+}  // namespace evaluation
+}  // namespace active_jammer_localization
