@@ -243,6 +243,9 @@ if(CATKIN_ENABLE_TESTING)
       target_compile_definitions(test_${m} PRIVATE ${AJL_TEST_DEFS})
     endif()
   endforeach()
+  if(TARGET test_cli)
+    add_dependencies(test_cli ${AJL_TOOL_TARGETS})  # test/cli/test_tools.cpp runs every tool
+  endif()
 
   file(GLOB _rostests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/*.test)
   foreach(t ${_rostests})

@@ -2,7 +2,7 @@
 // ajl_bench_gp: the C++ side of scripts/bench_gp (timings of fit, predict and the BO-loop update policy).
 //
 //   ajl_bench_gp --features F.csv --train T.csv [--sizes 35,100,200] [--restarts 3] [--repeats 3]
-//                [--loop-initial 35] [--loop-iterations 80] [--loop-batch 2] [--seed 0]
+//                [--loop-initial 35] [--loop-iterations 80] [--loop-batch 2] [--seed 0]   (--help for all)
 //
 // F.csv: rows "px,py,z" (the query rows, all of F); T.csv: rows "px,py,z,y" (readings in draw order, y in dBm).
 // Prints one line per measurement: "fit n=.. seconds=.. lml=..", "predict n=.. seconds=..", "loop ...".
@@ -16,11 +16,13 @@
 #include <string>
 #include <vector>
 
+#include "active_jammer_localization/cli/command_line.h"
 #include "active_jammer_localization/gp/hyperparameter_fitter.h"
 #include "active_jammer_localization/gp/posterior_cache.h"
 #include "active_jammer_localization/gp/sequential_gp.h"
 #include "active_jammer_localization/gp/two_scale_se_kernel.h"
 
+namespace cli = active_jammer_localization::cli;
 namespace gp = active_jammer_localization::gp;
 
 namespace
@@ -60,18 +62,6 @@ Eigen::MatrixXd readCsv(const std::string& path)
   return M;
 }
 
-std::vector<int> parseList(const std::string& s)
-{
-  std::vector<int> v;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-  {
-    v.push_back(std::stoi(item));
-  }
-  return v;
-}
-
 double now()
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -82,39 +72,57 @@ double median(std::vector<double> v)
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
 }
-}  // namespace
 
-int main(int argc, char** argv)
+int run(const std::vector<std::string>& args)
 {
-  std::string features_path, train_path;
-  std::vector<int> sizes{35, 100, 200};
+  namespace po = boost::program_options;
+  std::string features_path, train_path, sizes_text = "35,100,200";
   int restarts = 3, repeats = 3, loop_initial = 35, loop_iterations = 80, loop_batch = 2;
   unsigned seed = 0;
   const gp::FitParams defaults;
   int refit_every = defaults.refit_every, warm_restarts = defaults.warm_restarts;
   double min_gain = defaults.min_lml_gain;
-  for (int i = 1; i + 1 < argc; i += 2)
-  {
-    const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--features") features_path = v;
-    else if (k == "--train") train_path = v;
-    else if (k == "--sizes") sizes = parseList(v);
-    else if (k == "--restarts") restarts = std::stoi(v);
-    else if (k == "--repeats") repeats = std::stoi(v);
-    else if (k == "--loop-initial") loop_initial = std::stoi(v);
-    else if (k == "--loop-iterations") loop_iterations = std::stoi(v);
-    else if (k == "--loop-batch") loop_batch = std::stoi(v);
-    else if (k == "--seed") seed = static_cast<unsigned>(std::stoul(v));
-    else if (k == "--refit-every") refit_every = std::stoi(v);
-    else if (k == "--min-lml-gain") min_gain = std::stod(v);
-    else if (k == "--warm-restarts") warm_restarts = std::stoi(v);
-    else
-    {
-      std::cerr << "ajl_bench_gp: unknown option " << k << "\n";
-      return 2;
-    }
-  }
-  try
+  cli::CommandLine cl("ajl_bench_gp --features F.csv --train T.csv [options]",
+                     "The C++ side of scripts/bench_gp: timings of fit, predict and the BO-loop update policy,\n"
+                     "one line per measurement on stdout.");
+  cl.options().add_options()
+      ("features", po::value<std::string>(&features_path)->value_name("F.csv"),
+       "query rows px,py,z (all of F; required)")
+      ("train", po::value<std::string>(&train_path)->value_name("T.csv"),
+       "readings px,py,z,y in draw order (y in dBm; required)")
+      ("sizes", po::value<std::string>(&sizes_text)->default_value(sizes_text)->value_name("LIST"),
+       "training sizes of the fit/predict timings")
+      ("restarts", po::value<int>(&restarts)->default_value(restarts)->value_name("R")
+                       ->notifier(cli::atLeast("--restarts", 0)),
+       "random restarts of a fit")
+      ("repeats", po::value<int>(&repeats)->default_value(repeats)->value_name("N")
+                      ->notifier(cli::atLeast("--repeats", 1)),
+       "timed repeats (the median counts)")
+      ("loop-initial", po::value<int>(&loop_initial)->default_value(loop_initial)->value_name("N")
+                           ->notifier(cli::atLeast("--loop-initial", 1)),
+       "readings of the loop's cold fit")
+      ("loop-iterations", po::value<int>(&loop_iterations)->default_value(loop_iterations)->value_name("N")
+                              ->notifier(cli::atLeast("--loop-iterations", 0)),
+       "batches of the loop")
+      ("loop-batch", po::value<int>(&loop_batch)->default_value(loop_batch)->value_name("B")
+                         ->notifier(cli::atLeast("--loop-batch", 1)),
+       "readings per batch")
+      ("seed", po::value<unsigned>(&seed)->default_value(seed)->value_name("S"), "seed of the restarts")
+      ("refit-every", po::value<int>(&refit_every)->default_value(refit_every)->value_name("K")
+                          ->notifier(cli::atLeast("--refit-every", 1)),
+       "loop policy: refit at least every K-th batch")
+      ("min-lml-gain", po::value<double>(&min_gain)->default_value(min_gain)->value_name("G")
+                           ->notifier(cli::notNan("--min-lml-gain")),
+       "loop policy: adopt a refit only when the LML gains this much")
+      ("warm-restarts", po::value<int>(&warm_restarts)->default_value(warm_restarts)->value_name("R")
+                            ->notifier(cli::atLeast("--warm-restarts", 0)),
+       "loop policy: random restarts of a warm refit");
+  po::variables_map vm;
+  if (!cl.parse(args, std::cout, vm))
+    return cli::kExitOk;
+  if (features_path.empty() || train_path.empty())
+    throw cli::UsageError("--features and --train are required");
+  const std::vector<int> sizes = cli::parseIntList("--sizes", sizes_text);
   {
     const Eigen::MatrixXd F = readCsv(features_path);
     const Eigen::MatrixXd T = readCsv(train_path);
@@ -206,10 +214,11 @@ int main(int argc, char** argv)
                 loop_iterations, static_cast<long>(seq.model().size()), loop_t, fit_time, seq.refits(),
                 seq.adoptedRefits(), cache.fullUpdates(), final_model.logMarginalLikelihood());
   }
-  catch (const std::exception& e)
-  {
-    std::cerr << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+  return cli::kExitOk;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  return cli::run("ajl_bench_gp", std::cerr, [&] { return run(cli::arguments(argc, argv)); });
 }

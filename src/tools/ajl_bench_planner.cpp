@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <iostream>
 #include <limits>
 #include <queue>
 #include <random>
@@ -23,6 +24,7 @@
 #include <ompl/util/Console.h>
 
 #include "active_jammer_localization/acquisition/acquisition_function.h"
+#include "active_jammer_localization/cli/command_line.h"
 #include "active_jammer_localization/field/field_map.h"
 #include "active_jammer_localization/field/ground_truth.h"
 #include "active_jammer_localization/gp/gp_regressor.h"
@@ -38,6 +40,7 @@ namespace planning = active_jammer_localization::planning;
 namespace gp = active_jammer_localization::gp;
 namespace field = active_jammer_localization::field;
 namespace acquisition = active_jammer_localization::acquisition;
+namespace cli = active_jammer_localization::cli;
 
 namespace
 {
@@ -65,14 +68,6 @@ struct BenchMap
   world::FeasibleSet feasible;
   Eigen::VectorXd ucb;  // over F
 };
-
-void usage()
-{
-  std::fprintf(stderr,
-               "usage: ajl_bench_planner [--scenario DIR] [--upsample K] [--target-cells N] [--synthetic-cells N]\n"
-               "                         [--readings N] [--queries N] [--repeats N] [--rrt-queries N] [--rrt-time S]\n"
-               "                         [--lambda-len L] [--lambda-info I] [--seed S]\n");
-}
 
 double median(std::vector<double> v)
 {
@@ -413,58 +408,57 @@ int run(const Options& opt)
 
 int main(int argc, char** argv)
 {
+  namespace po = boost::program_options;
   Options opt;
-  try
-  {
-    for (int k = 1; k < argc; ++k)
+  cli::CommandLine cl("ajl_bench_planner [options]",
+                     "A-UCB* against a textbook Dijkstra and OMPL's RRT* on a ~500 x 500 cell city with a UCB map\n"
+                     "(a benchmark, not a test; the last line is the summary).");
+  cl.options().add_options()
+      ("scenario", po::value<std::string>(&opt.scenario)->value_name("DIR"),
+       "obstacles and field of this scenario (default: a seeded synthetic city)")
+      ("upsample", po::value<int>(&opt.upsample)->default_value(opt.upsample)->value_name("K")
+                       ->notifier(cli::atLeast("--upsample", 0)),
+       "split each scenario cell into K x K cells; 0 = about --target-cells a side")
+      ("target-cells", po::value<int>(&opt.target_cells)->default_value(opt.target_cells)->value_name("N")
+                           ->notifier(cli::atLeast("--target-cells", 1)),
+       "cells a side of the upsampled scenario")
+      ("synthetic-cells", po::value<int>(&opt.synthetic_cells)->default_value(opt.synthetic_cells)->value_name("N")
+                              ->notifier(cli::atLeast("--synthetic-cells", 10)),
+       "cells a side of the synthetic city")
+      ("readings", po::value<int>(&opt.readings)->default_value(opt.readings)->value_name("N")
+                       ->notifier(cli::atLeast("--readings", 2)),
+       "noisy field.csv readings of the GP behind the UCB map")
+      ("queries", po::value<int>(&opt.queries)->default_value(opt.queries)->value_name("N")
+                      ->notifier(cli::atLeast("--queries", 1)),
+       "random start cells")
+      ("repeats", po::value<int>(&opt.repeats)->default_value(opt.repeats)->value_name("N")
+                      ->notifier(cli::atLeast("--repeats", 1)),
+       "timed runs per query and method (the fastest counts)")
+      ("rrt-queries", po::value<int>(&opt.rrt_queries)->default_value(opt.rrt_queries)->value_name("N")
+                          ->notifier(cli::atLeast("--rrt-queries", 0)),
+       "queries also planned with RRT*")
+      ("rrt-time", po::value<double>(&opt.rrt_time)->default_value(opt.rrt_time)->value_name("S")
+                       ->notifier(cli::atLeast("--rrt-time", 0.0)),
+       "RRT* time limit per query [s]")
+      ("lambda-len", po::value<double>(&opt.lambda_len)->default_value(opt.lambda_len)->value_name("L")
+                         ->notifier(cli::notNan("--lambda-len")),
+       "edge cost length weight [1/m]")
+      ("lambda-info", po::value<double>(&opt.lambda_info)->default_value(opt.lambda_info)->value_name("I")
+                          ->notifier(cli::notNan("--lambda-info")),
+       "edge cost acquisition weight [1/m]")
+      ("seed", po::value<unsigned>(&opt.seed)->default_value(opt.seed)->value_name("S"), "seed of map and queries");
+  return cli::run("ajl_bench_planner", std::cerr, [&] {
+    po::variables_map vm;
+    if (!cl.parse(cli::arguments(argc, argv), std::cout, vm))
+      return cli::kExitOk;
+    try
     {
-      const std::string a = argv[k];
-      auto value = [&]() -> std::string {
-        if (k + 1 >= argc)
-          throw std::invalid_argument(a + ": missing value");
-        return argv[++k];
-      };
-      if (a == "--scenario")
-        opt.scenario = value();
-      else if (a == "--upsample")
-        opt.upsample = std::stoi(value());
-      else if (a == "--target-cells")
-        opt.target_cells = std::stoi(value());
-      else if (a == "--synthetic-cells")
-        opt.synthetic_cells = std::stoi(value());
-      else if (a == "--readings")
-        opt.readings = std::stoi(value());
-      else if (a == "--queries")
-        opt.queries = std::stoi(value());
-      else if (a == "--repeats")
-        opt.repeats = std::stoi(value());
-      else if (a == "--rrt-queries")
-        opt.rrt_queries = std::stoi(value());
-      else if (a == "--rrt-time")
-        opt.rrt_time = std::stod(value());
-      else if (a == "--lambda-len")
-        opt.lambda_len = std::stod(value());
-      else if (a == "--lambda-info")
-        opt.lambda_info = std::stod(value());
-      else if (a == "--seed")
-        opt.seed = static_cast<unsigned>(std::stoul(value()));
-      else if (a == "-h" || a == "--help")
-      {
-        usage();
-        return 0;
-      }
-      else
-        throw std::invalid_argument("unknown option " + a);
+      planning::validateLambdas(opt.lambda_len, opt.lambda_info);
     }
-    if (opt.queries < 1 || opt.repeats < 1 || opt.readings < 2 || opt.synthetic_cells < 10)
-      throw std::invalid_argument("--queries >= 1, --readings >= 2 and --synthetic-cells >= 10 required");
-    planning::validateLambdas(opt.lambda_len, opt.lambda_info);
+    catch (const std::invalid_argument& e)
+    {
+      throw cli::UsageError(e.what());
+    }
     return run(opt);
-  }
-  catch (const std::exception& e)
-  {
-    std::fprintf(stderr, "ajl_bench_planner: %s\n", e.what());
-    usage();
-    return 1;
-  }
+  });
 }

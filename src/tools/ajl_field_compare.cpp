@@ -4,22 +4,25 @@
 // weaker), RMSE over the ray-traced lit cells, the distance between the two argmax cells over F, and the
 // best (gamma, wall loss) of a small grid search. ROS-free; runs without a master.
 //
-//   ajl_field_compare [--gamma G] [--wall-loss DB] [--max-walls N] [--no-fit] DIR [DIR ...]
+//   ajl_field_compare [--gamma G] [--wall-loss DB] [--max-walls N] [--no-fit] DIR [DIR ...]   (--help for more)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <iostream>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "active_jammer_localization/cli/command_line.h"
 #include "active_jammer_localization/field/field_map.h"
 #include "active_jammer_localization/field/ground_truth.h"
 #include "active_jammer_localization/field/propagation_model.h"
 #include "active_jammer_localization/world/world_model.h"
 
+namespace cli = active_jammer_localization::cli;
 namespace field = active_jammer_localization::field;
 namespace world = active_jammer_localization::world;
 
@@ -40,11 +43,6 @@ struct CellGeometry
   double distance = 0.0;
   int walls = 0;
 };
-
-void usage()
-{
-  std::fprintf(stderr, "usage: ajl_field_compare [--gamma G] [--wall-loss DB] [--max-walls N] [--no-fit] DIR...\n");
-}
 
 Stats compare(const world::WorldModel& w, const field::FieldMap& truth, const std::vector<CellGeometry>& cells,
               const field::PropagationParams& p)
@@ -86,46 +84,35 @@ Stats compare(const world::WorldModel& w, const field::FieldMap& truth, const st
   s.floor_share = static_cast<double>(n_floor) / cells.size();
   return s;
 }
-}  // namespace
 
-int main(int argc, char** argv)
+int run(const std::vector<std::string>& args)
 {
-  double gamma = 2.0, wall_loss = field::PropagationParams().wall_loss_db;
-  int max_walls = field::PropagationParams().max_walls;
-  bool fit = true;
+  namespace po = boost::program_options;
+  const field::PropagationParams defaults;
+  double gamma = defaults.path_loss_exponent, wall_loss = defaults.wall_loss_db;
+  int max_walls = defaults.max_walls;
   std::vector<std::string> dirs;
-  for (int a = 1; a < argc; ++a)
-  {
-    const std::string arg = argv[a];
-    auto next = [&]() -> const char* {
-      if (a + 1 >= argc)
-      {
-        usage();
-        std::exit(2);
-      }
-      return argv[++a];
-    };
-    if (arg == "--gamma")
-      gamma = std::atof(next());
-    else if (arg == "--wall-loss")
-      wall_loss = std::atof(next());
-    else if (arg == "--max-walls")
-      max_walls = std::atoi(next());
-    else if (arg == "--no-fit")
-      fit = false;
-    else if (arg == "-h" || arg == "--help")
-    {
-      usage();
-      return 0;
-    }
-    else
-      dirs.push_back(arg);
-  }
+  cli::CommandLine cl("ajl_field_compare [options] DIR [DIR ...]",
+                     "The built-in propagation model against each scenario's ray-traced field.csv (Markdown table "
+                     "on stdout).");
+  cl.options().add_options()
+      ("gamma", po::value<double>(&gamma)->default_value(gamma)->value_name("G")
+                    ->notifier(cli::atLeast("--gamma", 0.0)),
+       "path-loss exponent of the default row")
+      ("wall-loss", po::value<double>(&wall_loss)->default_value(wall_loss)->value_name("DB")
+                        ->notifier(cli::atLeast("--wall-loss", 0.0)),
+       "loss per obstacle crossed [dB]")
+      ("max-walls", po::value<int>(&max_walls)->default_value(max_walls)->value_name("N")
+                        ->notifier(cli::atLeast("--max-walls", 0)),
+       "walls beyond this add no further loss")
+      ("no-fit", "skip the (gamma, wall loss) grid search");
+  cl.positional("scenario", po::value<std::vector<std::string>>(&dirs));
+  po::variables_map vm;
+  if (!cl.parse(args, std::cout, vm))
+    return cli::kExitOk;
   if (dirs.empty())
-  {
-    usage();
-    return 2;
-  }
+    throw cli::UsageError("no scenario directory given");
+  const bool fit = vm.count("no-fit") == 0;
   std::printf("| scenario | model | RMSE over F [dB] | RMSE lit [dB] | bias lit [dB] | argmax distance [m] | "
               "model F at floor | ray-traced F at floor | ray cast [s] |\n|---|---|---|---|---|---|---|---|---|\n");
   int status = 0;
@@ -197,8 +184,14 @@ int main(int argc, char** argv)
     catch (const std::exception& e)
     {
       std::fprintf(stderr, "ajl_field_compare: %s: %s\n", dir.c_str(), e.what());
-      status = 1;
+      status = cli::kExitFailure;
     }
   }
   return status;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  return cli::run("ajl_field_compare", std::cerr, [&] { return run(cli::arguments(argc, argv)); });
 }

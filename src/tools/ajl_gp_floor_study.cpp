@@ -15,39 +15,60 @@
 #include <iostream>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "active_jammer_localization/acquisition/normalization.h"
+#include "active_jammer_localization/cli/command_line.h"
 #include "active_jammer_localization/gp/floor_readings.h"
 #include "active_jammer_localization/gp/hyperparameter_fitter.h"
 #include "active_jammer_localization/gp/log_distance_mean.h"
 #include "active_jammer_localization/gp/two_scale_se_kernel.h"
 
+namespace cli = active_jammer_localization::cli;
 namespace gp = active_jammer_localization::gp;
 
-int main(int argc, char** argv)
+namespace
 {
-  std::string cells_path;
+int run(const std::vector<std::string>& args)
+{
+  namespace po = boost::program_options;
+  std::string cells_path, jammer_text = "0,0";
   double floor_dbm = -110.0, L = 1.0;
   Eigen::Vector2d jammer(0.0, 0.0);
   int n = 100, trials = 10;
-  for (int i = 1; i + 1 < argc; i += 2)
-  {
-    const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--cells") cells_path = v;
-    else if (k == "--floor") floor_dbm = std::stod(v);
-    else if (k == "--length-scale") L = std::stod(v);
-    else if (k == "--n") n = std::stoi(v);
-    else if (k == "--trials") trials = std::stoi(v);
-    else if (k == "--jammer") std::sscanf(v.c_str(), "%lf,%lf", &jammer(0), &jammer(1));
-    else
-    {
-      std::cerr << "unknown option " << k << "\n";
-      return 2;
-    }
-  }
+  cli::CommandLine cl("ajl_gp_floor_study --cells F.csv --floor -110 --jammer px,py --length-scale L [--n 100] "
+                     "[--trials 10]",
+                     "What the floor-reading treatments do to the GP fit (Markdown table on stdout).");
+  cl.options().add_options()
+      ("cells", po::value<std::string>(&cells_path)->value_name("F.csv"),
+       "rows px,py,z,truth_dbm for every cell of F (scripts/bench_gp --dump DIR writes it; required)")
+      ("floor", po::value<double>(&floor_dbm)->default_value(floor_dbm)->value_name("DBM")
+                    ->notifier(cli::notNan("--floor")),
+       "receiver floor [dBm]")
+      ("jammer", po::value<std::string>(&jammer_text)->default_value(jammer_text)->value_name("PX,PY"),
+       "jammer in normalised coordinates")
+      ("length-scale", po::value<double>(&L)->default_value(L)->value_name("L")
+                           ->notifier(cli::atLeast("--length-scale", 0.0)),
+       "metres per normalised unit")
+      ("n", po::value<int>(&n)->default_value(n)->value_name("N")->notifier(cli::atLeast("--n", 1)),
+       "readings per trial")
+      ("trials", po::value<int>(&trials)->default_value(trials)->value_name("N")
+                     ->notifier(cli::atLeast("--trials", 1)),
+       "trials (seeds 1000 + t)");
+  po::variables_map vm;
+  if (!cl.parse(args, std::cout, vm))
+    return cli::kExitOk;
+  if (cells_path.empty())
+    throw cli::UsageError("--cells is required");
+  const std::vector<double> j = cli::parseNumberList("--jammer", jammer_text);
+  if (j.size() != 2)
+    throw cli::UsageError("--jammer: expected px,py, got '" + jammer_text + "'");
+  jammer << j[0], j[1];
   std::ifstream in(cells_path);
+  if (!in)
+    throw std::runtime_error(cells_path + ": cannot read");
   std::vector<std::array<double, 4>> rows;
   std::string line;
   while (std::getline(in, line))
@@ -59,10 +80,7 @@ int main(int argc, char** argv)
     }
   }
   if (rows.empty())
-  {
-    std::cerr << "no cells in " << cells_path << "\n";
-    return 1;
-  }
+    throw std::runtime_error("no cells in " + cells_path);
   const Eigen::Index m = static_cast<Eigen::Index>(rows.size());
   Eigen::MatrixXd F(m, 3);
   Eigen::VectorXd truth(m);
@@ -159,5 +177,11 @@ int main(int argc, char** argv)
     std::printf("| %s | %.2f | %.2f | %.1f | %s |\n", names[v], median(rmse[v]), median(rmse_above[v]),
                 median(argmax_err[v]), theta_err[v].empty() ? "-" : std::to_string(median(theta_err[v])).c_str());
   }
-  return 0;
+  return cli::kExitOk;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  return cli::run("ajl_gp_floor_study", std::cerr, [&] { return run(cli::arguments(argc, argv)); });
 }
