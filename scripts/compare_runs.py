@@ -3,6 +3,7 @@
 """Convergence curves of several ajl_eval runs on the same seeds, against a reference run.
 
 usage: compare_runs.py METHOD REF_LABEL=DIR [LABEL=DIR ...] [--trials N] [--metric boe_m|sme_m] [--summary]
+       compare_runs.py --exact RUN_A RUN_B
 
 For each scenario and run: the metric's median / 75th percentile / max over trials at iterations
 0, 10, 20, 30, 40, 60, 80 (those present), the mean of the median curve over all iterations (lower = faster),
@@ -11,8 +12,13 @@ every run are used, so the comparison is paired (the trial seed fixes start cell
 --summary: one row per run instead, with per scenario "mean of the median curve / median at 30 / q75 at the last
 iteration", and the number of trials still more than 10 m off at the last iteration (all scenarios).
 Markdown on stdout.
+--exact: the row-for-row check of a change that must not change results: every cell of RUN_A's and RUN_B's
+iterations.csv (directories or the files) that is not a timing (wall_ms, *_ms), rows matched by (scenario,
+method, trial, iteration). Prints the first differences and "differing cells: N"; exit status 1 when N > 0.
 """
+import argparse
 import csv
+import os
 import sys
 from collections import defaultdict
 
@@ -37,25 +43,54 @@ def curves(values, trials, iterations):
     return out
 
 
+def iterations_csv(run):
+    return os.path.join(run, "iterations.csv") if os.path.isdir(run) else run
+
+
+def exact_diff(run_a, run_b, shown=20):
+    """Number of differing non-timing cells between two runs (a row present in one run only counts as one)."""
+    def rows(run):
+        with open(iterations_csv(run), newline="") as f:
+            reader = csv.DictReader(f)
+            return reader.fieldnames, list(reader)
+
+    ha, a = rows(run_a)
+    hb, b = rows(run_b)
+    cols = [c for c in ha if c in hb and not c.endswith("_ms")]
+    key = lambda r: (r["scenario"], r["method"], r["trial"], r["iteration"])  # noqa: E731
+    da, db = {key(r): r for r in a}, {key(r): r for r in b}
+    diff = 0
+    for k in sorted(set(da) | set(db)):
+        if k not in da or k not in db:
+            diff += 1
+            if diff <= shown:
+                print("only in", "A" if k in da else "B", k)
+            continue
+        for c in cols:
+            if da[k][c] != db[k][c]:
+                diff += 1
+                if diff <= shown:
+                    print(k, c, da[k][c], "->", db[k][c])
+    print(f"{len(da)} vs {len(db)} rows, columns compared: {','.join(cols)}; "
+          f"columns only in A: {[c for c in ha if c not in hb]}; columns only in B: {[c for c in hb if c not in ha]}; "
+          f"differing cells: {diff}")
+    return diff
+
+
 def main(argv):
-    args, trials_limit, metric, summary = [], None, "boe_m", False
-    i = 1
-    while i < len(argv):
-        if argv[i] == "--trials":
-            trials_limit = int(argv[i + 1])
-            i += 2
-        elif argv[i] == "--summary":
-            summary = True
-            i += 1
-        elif argv[i] == "--metric":
-            metric = argv[i + 1]
-            i += 2
-        else:
-            args.append(argv[i])
-            i += 1
-    if len(args) < 2:
-        print(__doc__)
-        return 2
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter,
+                                 usage=argparse.SUPPRESS)
+    ap.add_argument("args", nargs="*", help="METHOD REF_LABEL=DIR [LABEL=DIR ...]")
+    ap.add_argument("--trials", type=int, default=None, help="use the first N paired trials")
+    ap.add_argument("--metric", default="boe_m", help="iterations.csv column [boe_m]")
+    ap.add_argument("--summary", action="store_true", help="one row per run")
+    ap.add_argument("--exact", nargs=2, metavar=("RUN_A", "RUN_B"), help="row-for-row check of non-timing columns")
+    opts = ap.parse_args(argv[1:])
+    if opts.exact:
+        return 1 if exact_diff(*opts.exact) else 0
+    if len(opts.args) < 2:
+        ap.error("need METHOD and at least one LABEL=DIR (or --exact RUN_A RUN_B)")
+    args, trials_limit, metric, summary = opts.args, opts.trials, opts.metric, opts.summary
     method = args[0]
     runs = [(label, load(d, method, metric)) for label, d in (a.rsplit("=", 1) for a in args[1:])]
     scenarios = sorted(set.intersection(*(set(r) for _, r in runs)))
