@@ -38,28 +38,60 @@ void checkMethods(const std::string& list)
     check(m);
 }
 
+std::string valueText(bool v)
+{
+  return v ? "on" : "off";
+}
+std::string valueText(localization::MeanKind v)
+{
+  return localization::meanKindName(v);
+}
+template <typename T>
+std::string valueText(const T& v)
+{
+  return cli::valueText(v);
+}
+
+/** "<what> (best X, paper Y)": an override's description with its value in both profiles. */
+template <typename T>
+std::string described(const std::string& what, T localization::LocalizerParams::*field)
+{
+  static const localization::LocalizerParams best = localization::bestProfile();
+  static const localization::LocalizerParams paper = localization::paperProfile();
+  return what + " (best " + valueText(best.*field) + ", paper " + valueText(paper.*field) + ")";
+}
+
+std::string joined(const std::vector<std::string>& items)
+{
+  std::string s;
+  for (const std::string& i : items)
+    s += (s.empty() ? "" : ",") + i;
+  return s;
+}
+
 cli::CommandLine commandLine()
 {
+  const EvalOptions defaults;
   cli::CommandLine cl(kSynopsis, kAbout);
   cl.options().add_options()
       ("scenario", po::value<std::vector<std::string>>()->composing()->value_name("DIR"),
        "ajl-scenario/1 directory or scenario.yaml (repeatable; comma lists allowed)")
-      ("methods", po::value<std::string>()->default_value("aucb,aucb_inf,rm,ris")->value_name("LIST")
+      ("methods", po::value<std::string>()->default_value(joined(defaults.methods))->value_name("LIST")
                       ->notifier(checkMethods),
        "comma list of aucb, aucb_inf, rm, ris")
-      ("trials", po::value<int>()->default_value(100)->value_name("N")->notifier(cli::atLeast("--trials", 1)),
+      ("trials", po::value<int>()->default_value(defaults.trials)->value_name("N")->notifier(cli::atLeast("--trials", 1)),
        "trials per scenario and method")
-      ("profile", po::value<std::string>()->default_value("best")->value_name("best|paper")
+      ("profile", po::value<std::string>()->default_value(defaults.profile)->value_name("best|paper")
                       ->notifier(cli::oneOf("--profile", {"best", "paper"})),
        "settings: ours (best) or the paper's exact configuration")
-      ("seed", po::value<std::uint64_t>()->default_value(std::uint64_t{1})->value_name("S"),
+      ("seed", po::value<std::uint64_t>()->default_value(defaults.seed)->value_name("S"),
        "run seed; trial t's seed (start cell, D0, noise) is a hash of (S, t)")
       ("kappa-sweep", po::value<std::string>()->value_name("LIST"),
        "one run per kappa, e.g. 0.1,0.5,1,2,3,5,10, each stopped at --at-iteration")
-      ("at-iteration", po::value<int>()->default_value(30)->value_name("N")
+      ("at-iteration", po::value<int>()->default_value(defaults.at_iteration)->value_name("N")
                            ->notifier(cli::atLeast("--at-iteration", 0)),
        "last iteration of a kappa sweep")
-      ("jobs", po::value<int>()->default_value(1)->value_name("N")->notifier(cli::atLeast("--jobs", 0)),
+      ("jobs", po::value<int>()->default_value(defaults.jobs)->value_name("N")->notifier(cli::atLeast("--jobs", 0)),
        "threads; 0 = all cores (results do not depend on it)")
       ("shard", po::value<std::string>()->value_name("i/N"),
        "run the trials t with t % N == i-1 (1 <= i <= N); merge the shards with --merge");
@@ -74,57 +106,63 @@ cli::CommandLine commandLine()
        "plot_results.py to run (default: $AJL_PLOT_SCRIPT, else the package's share/.../scripts/ in "
        "CMAKE_PREFIX_PATH, ROS_PACKAGE_PATH or this program's prefix)");
 
+  using LP = localization::LocalizerParams;
   cl.group("Overrides of the profile (ablation; default: the profile's value)").add_options()
       ("iterations", po::value<int>()->value_name("N")->notifier(cli::atLeast("--iterations", 0)),
-       "BO iterations per trial [80]")
-      ("kappa", po::value<double>()->value_name("K")->notifier(cli::atLeast("--kappa", 0.0)), "UCB kappa [2]")
+       described("BO iterations per trial", &LP::iterations).c_str())
+      ("kappa", po::value<double>()->value_name("K")->notifier(cli::atLeast("--kappa", 0.0)),
+       described("UCB kappa", &LP::kappa).c_str())
       ("mean", po::value<std::string>()->value_name("zero|constant|log_distance")
                    ->notifier(cli::oneOf("--mean", {"zero", "constant", "log_distance"})),
-       "GP prior mean")
-      ("floor-noise", po::value<cli::OnOff>()->value_name("on|off"), "larger noise for readings at the floor")
+       described("GP prior mean", &LP::mean).c_str())
+      ("floor-noise", po::value<cli::OnOff>()->value_name("on|off"),
+       described("larger noise for readings at the floor", &LP::floor_noise).c_str())
       ("refit-every", po::value<int>()->value_name("K")->notifier(cli::atLeast("--refit-every", 1)),
-       "refit the hyperparameters at least every K-th update")
+       described("refit the hyperparameters at least every K-th update", &LP::refit_every).c_str())
       ("refit-growth", po::value<double>()->value_name("G")->notifier(cli::atLeast("--refit-growth", 0.0)),
-       "also refit when the data grew by this fraction (0 = off)")
-      ("refit-cold", po::value<cli::OnOff>()->value_name("on|off"), "refits start from the initial hyperparameters")
+       described("also refit when the data grew by this fraction (0 = off)", &LP::refit_growth).c_str())
+      ("refit-cold", po::value<cli::OnOff>()->value_name("on|off"),
+       described("refits start from the initial hyperparameters", &LP::refit_cold).c_str())
       ("restarts", po::value<int>()->value_name("R")->notifier(cli::atLeast("--restarts", 0)),
-       "random restarts of a cold fit")
+       described("random restarts of a cold fit", &LP::restarts).c_str())
       ("warm-restarts", po::value<int>()->value_name("R")->notifier(cli::atLeast("--warm-restarts", 0)),
-       "random restarts of a warm refit")
+       described("random restarts of a warm refit", &LP::warm_restarts).c_str())
       ("max-fit-iterations", po::value<int>()->value_name("N")->notifier(cli::atLeast("--max-fit-iterations", 1)),
-       "L-BFGS-B iterations per start of a cold fit")
+       described("L-BFGS-B iterations per start of a cold fit", &LP::max_fit_iterations).c_str())
       ("warm-max-fit-iterations", po::value<int>()->value_name("N")
                                       ->notifier(cli::atLeast("--warm-max-fit-iterations", 1)),
-       "L-BFGS-B iterations per start of a warm refit")
-      ("exploit", po::value<cli::OnOff>()->value_name("on|off"), "exploitation step")
+       described("L-BFGS-B iterations per start of a warm refit", &LP::warm_max_fit_iterations).c_str())
+      ("exploit", po::value<cli::OnOff>()->value_name("on|off"), described("exploitation step", &LP::exploit).c_str())
       ("exploit-radius", po::value<double>()->value_name("M")->notifier(cli::atLeast("--exploit-radius", 0.0)),
-       "exploitation disc radius [m]")
+       described("exploitation disc radius [m]", &LP::exploit_radius_m).c_str())
       ("region-beta", po::value<double>()->value_name("B")->notifier(cli::atLeast("--region-beta", 0.0)),
-       "credible region beta")
+       described("credible region beta", &LP::region_beta).c_str())
       ("local-every", po::value<int>()->value_name("K")->notifier(cli::atLeast("--local-every", 0)),
-       "local exploitation every K-th plan (0 = off)")
+       described("local exploitation every K-th plan (0 = off)", &LP::local_every).c_str())
       ("local-radius", po::value<double>()->value_name("M")->notifier(cli::atLeast("--local-radius", 0.0)),
-       "local exploitation radius [m]")
+       described("local exploitation radius [m]", &LP::local_radius_m).c_str())
       ("local-patience", po::value<int>()->value_name("K")->notifier(cli::atLeast("--local-patience", 0)),
-       "give a peak up after K local steps without a new best reading (0 = never)")
-      ("b0", po::value<int>()->value_name("N")->notifier(cli::atLeast("--b0", 0)), "crowdsourced readings in D0")
-      ("bn", po::value<int>()->value_name("N")->notifier(cli::atLeast("--bn", 1)), "readings per iteration")
+       described("give a peak up after K local steps without a new best reading (0 = never)", &LP::local_patience).c_str())
+      ("b0", po::value<int>()->value_name("N")->notifier(cli::atLeast("--b0", 0)),
+       described("crowdsourced readings in D0", &LP::initial_readings).c_str())
+      ("bn", po::value<int>()->value_name("N")->notifier(cli::atLeast("--bn", 1)),
+       described("readings per iteration", &LP::readings_per_iteration).c_str())
       ("delta", po::value<double>()->value_name("STEPS|inf")->notifier(cli::atLeast("--delta", 1.0)),
-       "A-UCB* budget per iteration [grid steps]")
+       described("A-UCB* budget per iteration [grid steps]", &LP::budget_steps).c_str())
       ("lambda-len", po::value<double>()->value_name("X")->notifier(cli::notNan("--lambda-len")),
-       "edge cost length weight [1/m] (> lambda-info)")
+       described("edge cost length weight [1/m] (> lambda-info)", &LP::lambda_len).c_str())
       ("lambda-info", po::value<double>()->value_name("X")->notifier(cli::atLeast("--lambda-info", 0.0)),
-       "edge cost acquisition weight [1/m]")
+       described("edge cost acquisition weight [1/m]", &LP::lambda_info).c_str())
       ("noise-variance", po::value<double>()->value_name("DB2")->notifier(cli::notNan("--noise-variance")),
-       "simulated and nominal noise variance [dB^2]; <= 0 = the scenario's")
+       described("simulated and nominal noise variance [dB^2]; <= 0 = the scenario's", &LP::noise_variance_db2).c_str())
       ("acquisition", po::value<std::string>()->value_name("ucb|ei|pi|thompson")
                           ->notifier(cli::oneOf("--acquisition", {"ucb", "ei", "pi", "thompson"})),
-       "acquisition function")
+       described("acquisition function", &LP::acquisition).c_str())
       ("connectivity", po::value<int>()->value_name("4|8")->notifier([](const int& c) {
          if (c != 4 && c != 8)
            throw cli::UsageError("--connectivity must be 4 or 8 (got " + std::to_string(c) + ")");
        }),
-       "grid connectivity of the paths");
+       described("grid connectivity of the paths", &LP::connectivity).c_str());
 
   return cl;
 }
