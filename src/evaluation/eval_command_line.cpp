@@ -53,8 +53,8 @@ std::string valueText(const T& v)
 }
 
 /** "<what> (best X, paper Y)": an override's description with its value in both profiles. */
-template <typename T>
-std::string described(const std::string& what, T localization::LocalizerParams::*field)
+template <typename Field>  // a pointer to a LocalizerParams member (some are gp::RefitParams', its base)
+std::string described(const std::string& what, Field field)
 {
   static const localization::LocalizerParams best = localization::bestProfile();
   static const localization::LocalizerParams paper = localization::paperProfile();

@@ -130,6 +130,26 @@ TEST(Evaluation, AScenarioWithoutGroundTruthIsAnInputError)
   fs::remove_all(dir);
 }
 
+TEST(Evaluation, ANoJammerScenarioRunsWithNanErrors)
+{
+  // jammers: [] is a valid scenario: the loop runs, and there is no true jammer to measure an error against.
+  const std::string no_jammer = std::string(AJL_SOURCE_DIR) + "/maps/tiny_no_jammer";
+  if (!fs::exists(no_jammer + "/scenario.yaml"))
+    GTEST_SKIP() << "maps/tiny_no_jammer is not bundled";
+  const std::string out = tempDir("no_jammer");
+  ASSERT_EQ(run({"--scenario", no_jammer, "--methods", "ris", "--trials", "1", "--iterations", "2", "--no-plots",
+                 "--no-progress", "--out", out}),
+            0);
+  const auto rows = readIterations(out + "/iterations.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  for (const IterationRow& r : rows)
+  {
+    EXPECT_TRUE(std::isnan(r.boe_m));
+    EXPECT_TRUE(std::isnan(r.sme_m));
+    EXPECT_EQ(r.n_samples, 35 + 2 * r.iteration);
+  }
+}
+
 TEST(Evaluation, SeededRunOnTinyScenarioIsReproducibleAndFindsTheJammer)
 {
   const std::string a = tempDir("jobs1"), b = tempDir("jobs2");

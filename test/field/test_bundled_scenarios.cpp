@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include "active_jammer_localization/field/field_map.h"
 #include "active_jammer_localization/field/ground_truth.h"
 #include "active_jammer_localization/field/propagation_model.h"
+#include "active_jammer_localization/world/scenario.h"
 #include "active_jammer_localization/world/world_model.h"
 
 namespace field = active_jammer_localization::field;
@@ -73,6 +75,27 @@ TEST(BundledScenarios, FieldsRespectTheFormat)
     // A ray-traced field has both lit cells and shadow at the floor.
     EXPECT_GT(above, 0u);
     EXPECT_GT(at_floor, 0u);
+  }
+}
+
+TEST(BundledScenarios, MultiJammerScenariosGiveTheirJammersToTheTruthOnly)
+{
+  // `jammers:` lists (and `jammers: []`) are ground truth: GroundTruth reads them, the map loader neither reads nor
+  // warns about them.
+  const std::pair<const char*, std::size_t> multi[] = {
+      {"munich_two_far", 2}, {"etoile_two_close", 2}, {"munich_three_weak", 3}, {"tiny_no_jammer", 0}};
+  for (const auto& m : multi)
+  {
+    SCOPED_TRACE(m.first);
+    if (!std::filesystem::exists(mapDir(m.first) + "/scenario.yaml"))
+      GTEST_SKIP() << "maps/" << m.first << " is not bundled";
+    const world::Scenario s = world::loadScenario(mapDir(m.first));
+    EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
+    const field::GroundTruth truth = field::GroundTruth::read(mapDir(m.first));
+    EXPECT_TRUE(truth.declaresJammers());
+    EXPECT_EQ(truth.jammers().size(), m.second);
+    EXPECT_TRUE(truth.warnings().empty());
+    EXPECT_FALSE(truth.fieldPath().empty());
   }
 }
 
