@@ -14,7 +14,7 @@
 #include "active_jammer_localization/gp/log_distance_mean.h"
 #include "active_jammer_localization/gp/two_scale_se_kernel.h"
 #include "active_jammer_localization/gp/zero_mean.h"
-#include "active_jammer_localization/localization/metrics.h"
+#include "active_jammer_localization/localization/mean_argmax.h"
 
 namespace active_jammer_localization
 {

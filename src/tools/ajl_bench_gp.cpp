@@ -3,8 +3,8 @@
 //
 //   ajl_bench_gp --features F.csv --train T.csv [--sizes 35,100,200] [--restarts 3] [--repeats 3]
 //                [--loop-initial 35] [--loop-iterations 80] [--loop-batch 2] [--seed 0]
-//                [--policy best[,paper]] [--refit-every K] [--refit-growth G] [--refit-cold 0|1]
-//                [--warm-restarts K] [--max-fit-iterations K] [--warm-max-fit-iterations K]
+//                [--policy best[,paper]] [--refit-every K] [--refit-growth G] [--refit-cold on|off]
+//                [--warm-restarts K] [--max-fit-iterations K] [--warm-max-fit-iterations K]   (--help for all)
 //
 // F.csv: rows "px,py,z" (the query rows, all of F); T.csv: rows "px,py,z,y" (readings in draw order, y in dBm).
 // Prints one line per measurement: "fit n=.. seconds=.. lml=..", "predict n=.. seconds=..", and one "loop policy=.."
@@ -22,10 +22,12 @@
 #include <string>
 #include <vector>
 
+#include "active_jammer_localization/cli/command_line.h"
 #include "active_jammer_localization/gp/exact_gp_surrogate.h"
 #include "active_jammer_localization/gp/hyperparameter_fitter.h"
 #include "active_jammer_localization/localization/localizer_params.h"
 
+namespace cli = active_jammer_localization::cli;
 namespace gp = active_jammer_localization::gp;
 namespace localization = active_jammer_localization::localization;
 
@@ -66,28 +68,6 @@ Eigen::MatrixXd readCsv(const std::string& path)
   return M;
 }
 
-std::vector<std::string> splitList(const std::string& s)
-{
-  std::vector<std::string> v;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-  {
-    v.push_back(item);
-  }
-  return v;
-}
-
-std::vector<int> parseList(const std::string& s)
-{
-  std::vector<int> v;
-  for (const std::string& item : splitList(s))
-  {
-    v.push_back(std::stoi(item));
-  }
-  return v;
-}
-
 double now()
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -98,53 +78,84 @@ double median(std::vector<double> v)
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
 }
-}  // namespace
 
-int main(int argc, char** argv)
+/** An override of a profile's refit field from its flag, when the flag was given. */
+template <typename T, typename Field>
+void overrideField(const boost::program_options::variables_map& vm, const char* flag, Field field,
+                   std::vector<std::function<void(localization::LocalizerParams&)>>& overrides)
 {
-  std::string features_path, train_path;
-  std::vector<int> sizes{35, 100, 200};
+  if (vm.count(flag))
+    overrides.push_back([field, v = vm[flag].as<T>()](localization::LocalizerParams& p) { p.*field = v; });
+}
+
+int run(const std::vector<std::string>& args)
+{
+  namespace po = boost::program_options;
+  using LP = localization::LocalizerParams;
+  std::string features_path, train_path, sizes_text = "35,100,200", policies_text = "best";
   int restarts = 3, repeats = 3, loop_initial = 35, loop_iterations = 80, loop_batch = 2;
   unsigned seed = 0;
-  std::vector<std::string> policies{"best"};
+  cli::CommandLine cl("ajl_bench_gp --features F.csv --train T.csv [options]",
+                      "The C++ side of scripts/bench_gp: timings of fit, predict and the BO loop under a refit policy,\n"
+                      "one line per measurement on stdout.");
+  cl.options().add_options()
+      ("features", po::value<std::string>(&features_path)->value_name("F.csv"),
+       "query rows px,py,z (all of F; required)")
+      ("train", po::value<std::string>(&train_path)->value_name("T.csv"),
+       "readings px,py,z,y in draw order (y in dBm; required)")
+      ("sizes", po::value<std::string>(&sizes_text)->default_value(sizes_text)->value_name("LIST"),
+       "training sizes of the fit/predict timings")
+      ("restarts", po::value<int>(&restarts)->default_value(restarts)->value_name("R")
+                       ->notifier(cli::atLeast("--restarts", 0)),
+       "random restarts of a fit (given: also the loop's cold restarts)")
+      ("repeats", po::value<int>(&repeats)->default_value(repeats)->value_name("N")
+                      ->notifier(cli::atLeast("--repeats", 1)),
+       "timed repeats (the median counts)")
+      ("loop-initial", po::value<int>(&loop_initial)->default_value(loop_initial)->value_name("N")
+                           ->notifier(cli::atLeast("--loop-initial", 1)),
+       "readings of the loop's first update")
+      ("loop-iterations", po::value<int>(&loop_iterations)->default_value(loop_iterations)->value_name("N")
+                              ->notifier(cli::atLeast("--loop-iterations", 0)),
+       "batches of the loop")
+      ("loop-batch", po::value<int>(&loop_batch)->default_value(loop_batch)->value_name("B")
+                         ->notifier(cli::atLeast("--loop-batch", 1)),
+       "readings per batch")
+      ("seed", po::value<unsigned>(&seed)->default_value(seed)->value_name("S"), "seed of the restarts")
+      ("policy", po::value<std::string>(&policies_text)->default_value(policies_text)->value_name("best[,paper]"),
+       "refit policies of these ajl_eval profiles, one loop line each");
   // Refit-policy flags: the ajl_eval flags of the same LocalizerParams fields, applied on top of each profile.
-  std::vector<std::function<void(localization::LocalizerParams&)>> overrides;
-  for (int i = 1; i + 1 < argc; i += 2)
-  {
-    const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--features") features_path = v;
-    else if (k == "--train") train_path = v;
-    else if (k == "--sizes") sizes = parseList(v);
-    else if (k == "--restarts")
-    {
-      restarts = std::stoi(v);  // the fit timings' restarts and the loop's cold restarts
-      overrides.push_back([r = restarts](localization::LocalizerParams& p) { p.restarts = r; });
-    }
-    else if (k == "--repeats") repeats = std::stoi(v);
-    else if (k == "--loop-initial") loop_initial = std::stoi(v);
-    else if (k == "--loop-iterations") loop_iterations = std::stoi(v);
-    else if (k == "--loop-batch") loop_batch = std::stoi(v);
-    else if (k == "--seed") seed = static_cast<unsigned>(std::stoul(v));
-    else if (k == "--policy") policies = splitList(v);
-    else if (k == "--refit-every")
-      overrides.push_back([n = std::stoi(v)](localization::LocalizerParams& p) { p.refit_every = n; });
-    else if (k == "--refit-growth")
-      overrides.push_back([g = std::stod(v)](localization::LocalizerParams& p) { p.refit_growth = g; });
-    else if (k == "--refit-cold")
-      overrides.push_back([c = v == "1" || v == "true"](localization::LocalizerParams& p) { p.refit_cold = c; });
-    else if (k == "--warm-restarts")
-      overrides.push_back([n = std::stoi(v)](localization::LocalizerParams& p) { p.warm_restarts = n; });
-    else if (k == "--max-fit-iterations")
-      overrides.push_back([n = std::stoi(v)](localization::LocalizerParams& p) { p.max_fit_iterations = n; });
-    else if (k == "--warm-max-fit-iterations")
-      overrides.push_back([n = std::stoi(v)](localization::LocalizerParams& p) { p.warm_max_fit_iterations = n; });
-    else
-    {
-      std::cerr << "ajl_bench_gp: unknown option " << k << "\n";
-      return 2;
-    }
-  }
-  try
+  cl.group("Refit policy overrides (default: the profile's value)").add_options()
+      ("refit-every", po::value<int>()->value_name("K")->notifier(cli::atLeast("--refit-every", 1)),
+       "refit at least every K-th update")
+      ("refit-growth", po::value<double>()->value_name("G")->notifier(cli::atLeast("--refit-growth", 0.0)),
+       "also refit when the data grew by this fraction")
+      ("refit-cold", po::value<cli::OnOff>()->value_name("on|off"), "refits start from the initial hyperparameters")
+      ("warm-restarts", po::value<int>()->value_name("R")->notifier(cli::atLeast("--warm-restarts", 0)),
+       "random restarts of a warm refit")
+      ("max-fit-iterations", po::value<int>()->value_name("N")->notifier(cli::atLeast("--max-fit-iterations", 1)),
+       "L-BFGS-B iterations per start of a cold fit")
+      ("warm-max-fit-iterations", po::value<int>()->value_name("N")
+                                      ->notifier(cli::atLeast("--warm-max-fit-iterations", 1)),
+       "L-BFGS-B iterations per start of a warm refit");
+  po::variables_map vm;
+  if (!cl.parse(args, std::cout, vm))
+    return cli::kExitOk;
+  if (features_path.empty() || train_path.empty())
+    throw cli::UsageError("--features and --train are required");
+  const std::vector<int> sizes = cli::parseIntList("--sizes", sizes_text);
+  const std::vector<std::string> policies = cli::splitList(policies_text);
+  for (const std::string& p : policies)
+    cli::oneOf("--policy", {"best", "paper"})(p);
+  std::vector<std::function<void(LP&)>> overrides;
+  if (!vm["restarts"].defaulted())
+    overrides.push_back([restarts](LP& p) { p.restarts = restarts; });
+  overrideField<int>(vm, "refit-every", &LP::refit_every, overrides);
+  overrideField<double>(vm, "refit-growth", &LP::refit_growth, overrides);
+  if (vm.count("refit-cold"))
+    overrides.push_back([c = vm["refit-cold"].as<cli::OnOff>().value](LP& p) { p.refit_cold = c; });
+  overrideField<int>(vm, "warm-restarts", &LP::warm_restarts, overrides);
+  overrideField<int>(vm, "max-fit-iterations", &LP::max_fit_iterations, overrides);
+  overrideField<int>(vm, "warm-max-fit-iterations", &LP::warm_max_fit_iterations, overrides);
   {
     const Eigen::MatrixXd F = readCsv(features_path);
     const Eigen::MatrixXd T = readCsv(train_path);
@@ -247,10 +258,11 @@ int main(int argc, char** argv)
                   refit.warm_max_fit_iterations, schedule.c_str());
     }
   }
-  catch (const std::exception& e)
-  {
-    std::cerr << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+  return cli::kExitOk;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  return cli::run("ajl_bench_gp", std::cerr, [&] { return run(cli::arguments(argc, argv)); });
 }

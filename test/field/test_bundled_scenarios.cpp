@@ -4,12 +4,15 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "active_jammer_localization/field/field_map.h"
+#include "active_jammer_localization/field/ground_truth.h"
 #include "active_jammer_localization/field/propagation_model.h"
+#include "active_jammer_localization/world/scenario.h"
 #include "active_jammer_localization/world/world_model.h"
 
 namespace field = active_jammer_localization::field;
@@ -38,9 +41,10 @@ TEST(BundledScenarios, FieldMaximumOverFIsWithin10mOfTheJammer)
   {
     SCOPED_TRACE(name);
     const world::WorldModel w = loadWorld(name, false);
-    const field::FieldMap f = field::FieldMap::fromWorld(w);
-    ASSERT_TRUE(w.scenario().jammer.has_value());
-    const auto& jp = w.scenario().jammer->position;
+    const field::GroundTruth truth = field::GroundTruth::load(w);
+    const field::FieldMap& f = *truth.field();
+    ASSERT_EQ(truth.jammers().size(), 1u);
+    const auto& jp = truth.jammers().front().position;
     const world::Cell c = f.argmax(w.feasibleSet());
     const double d = std::hypot(w.geometry().centerX(c.i) - jp[0], w.geometry().centerY(c.j) - jp[1]);
     EXPECT_LE(d, 10.0);
@@ -53,10 +57,11 @@ TEST(BundledScenarios, FieldsRespectTheFormat)
   {
     SCOPED_TRACE(name);
     const world::WorldModel w = loadWorld(name, false);
-    const field::FieldMap f = field::FieldMap::fromWorld(w);
+    const field::GroundTruth truth = field::GroundTruth::load(w);
+    const field::FieldMap& f = *truth.field();
     ASSERT_TRUE(w.scenario().measurement.floor_dbm.has_value());
     const double floor = *w.scenario().measurement.floor_dbm;
-    const double tx = w.scenario().jammer->tx_power_dbm;
+    const double tx = truth.firstJammer().tx_power_dbm;
     std::size_t at_floor = 0, above = 0;
     for (std::size_t k = 0; k < f.values().size(); ++k)
     {
@@ -73,17 +78,39 @@ TEST(BundledScenarios, FieldsRespectTheFormat)
   }
 }
 
+TEST(BundledScenarios, MultiJammerScenariosGiveTheirJammersToTheTruthOnly)
+{
+  // `jammers:` lists (and `jammers: []`) are ground truth: GroundTruth reads them, the map loader neither reads nor
+  // warns about them.
+  const std::pair<const char*, std::size_t> multi[] = {
+      {"munich_two_far", 2}, {"etoile_two_close", 2}, {"munich_three_weak", 3}, {"tiny_no_jammer", 0}};
+  for (const auto& m : multi)
+  {
+    SCOPED_TRACE(m.first);
+    if (!std::filesystem::exists(mapDir(m.first) + "/scenario.yaml"))
+      GTEST_SKIP() << "maps/" << m.first << " is not bundled";
+    const world::Scenario s = world::loadScenario(mapDir(m.first));
+    EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
+    const field::GroundTruth truth = field::GroundTruth::read(mapDir(m.first));
+    EXPECT_TRUE(truth.declaresJammers());
+    EXPECT_EQ(truth.jammers().size(), m.second);
+    EXPECT_TRUE(truth.warnings().empty());
+    EXPECT_FALSE(truth.fieldPath().empty());
+  }
+}
+
 TEST(BundledScenarios, BuiltInModelPeaksAtTheJammer)
 {
   // The built-in model through the world's OctoMap: on the small scenario its maximum is at the jammer too.
   const world::WorldModel w = loadWorld("tiny_canyon", true);
   ASSERT_TRUE(w.octree() != nullptr);
-  const field::FieldMap f = field::PropagationModel::makeField(w, field::PropagationParams::fromScenario(w.scenario()));
+  const field::Jammer jammer = field::GroundTruth::read(w.scenario().file).firstJammer();
+  const field::PropagationParams p = field::PropagationParams::fromScenario(w.scenario(), jammer);
+  const field::FieldMap f = field::PropagationModel::makeField(w, p);
   const world::Cell c = f.argmax(w.feasibleSet());
-  const auto& jp = w.scenario().jammer->position;
+  const auto& jp = jammer.position;
   EXPECT_LE(std::hypot(w.geometry().centerX(c.i) - jp[0], w.geometry().centerY(c.j) - jp[1]), 10.0);
   // Behind a building block (seen from the jammer in the canyon) the model is below line of sight at that range.
-  const field::PropagationParams p = field::PropagationParams::fromScenario(w.scenario());
   const field::PropagationModel open(p, nullptr);
   const world::Cell shadow = w.geometry().cellAt(-45.0, -39.0);  // south edge, behind the block at y -36..-8
   ASSERT_TRUE(f.isFree(shadow));

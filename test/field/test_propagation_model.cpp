@@ -115,7 +115,7 @@ TEST(PropagationModel, MakeFieldOnAGrid)
   const field::PropagationModel m(p, nullptr);
   const field::FieldMap f = m.makeField(g, obstacle, 0.0, -60.0);
   EXPECT_TRUE(std::isnan(f.values()[g.linear({15, 10})]));
-  EXPECT_EQ(f.argmaxFree(), g.cellAt(5.0, -7.0));
+  EXPECT_EQ(f.argmax(world::FeasibleSet(g, obstacle)), g.cellAt(5.0, -7.0));
   const world::Cell c{0, 19};
   const double d = std::hypot(std::hypot(g.centerX(c.i) - 5.0, g.centerY(c.j) + 7.0), 1.5);
   EXPECT_NEAR(f.rss(c), std::max(friisDbm(30.0, p.frequency_hz, d), -60.0), 1e-9);

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "active_jammer_localization/localization/jammer_localizer.h"
-#include "active_jammer_localization/localization/metrics.h"
+#include "active_jammer_localization/localization/mean_argmax.h"
 
 using namespace active_jammer_localization;
 using namespace active_jammer_localization::localization;
