@@ -326,12 +326,11 @@ int JammerLocalizer::localTarget(double best_y) const
   return best;
 }
 
-StepResult JammerLocalizer::plan()
+AcquireResult JammerLocalizer::acquire()
 {
   const world::FeasibleSet& F = world_.feasibleSet();
-  StepResult out;
-  planning::StrategyRequest request;
-  auto t0 = Clock::now();
+  AcquireResult out;
+  const auto t0 = Clock::now();
   // Patience of the local step: a new best reading (from any step) re-arms it; a local step without one counts.
   const double best_y = best_reading_ >= 0 ? y_all_[best_reading_] : -std::numeric_limits<double>::infinity();
   if (best_y > last_plan_best_y_)
@@ -373,7 +372,7 @@ StepResult JammerLocalizer::plan()
             best = k;
       if (best >= 0)
       {
-        request.target = F.cell(static_cast<std::size_t>(best));
+        out.target = F.cell(static_cast<std::size_t>(best));
         out.exploit = true;
       }
     }
@@ -383,25 +382,37 @@ StepResult JammerLocalizer::plan()
       const int local = localTarget(best_y);
       if (local >= 0)
       {
-        request.target = F.cell(static_cast<std::size_t>(local));
+        out.target = F.cell(static_cast<std::size_t>(local));
         out.local = true;
       }
     }
   }
   last_plan_local_ = out.local;
   times_.acquisition_ms = msSince(t0);
-  t0 = Clock::now();
+  return out;
+}
+
+StepResult JammerLocalizer::plan()
+{
+  const world::FeasibleSet& F = world_.feasibleSet();
+  const AcquireResult a = acquire();
+  planning::StrategyRequest request;
+  request.target = a.target;
+  const auto t0 = Clock::now();
   static const Eigen::VectorXd kEmpty;
   const planning::StrategyResult r =
       strategy_->next(F, agent_, strategy_->needsAcquisition() ? acquisition_map_ : kEmpty, strategy_rng_, request);
   times_.plan_ms = msSince(t0);
   agent_ = r.agent;
+  StepResult out;
   out.status = r.status;
   out.message = r.message;
   out.target = r.target >= 0 ? F.cell(static_cast<std::size_t>(r.target)) : r.agent_cell;
   out.path = r.path_cells;
   out.waypoints = r.waypoint_cells;
   out.length_m = r.length_m;
+  out.exploit = a.exploit;
+  out.local = a.local;
   return out;
 }
 

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "active_jammer_localization/planning/acquisition_cost_objective.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+
+#include <ompl/base/goals/GoalRegion.h>
 
 #include "active_jammer_localization/planning/grid_state_space.h"
 
@@ -53,10 +56,8 @@ AcquisitionCostObjective::AcquisitionCostObjective(const ob::SpaceInformationPtr
   : ob::StateCostIntegralObjective(si, interpolate_motion_cost)
   , lambda_len_(lambda_len)
   , lambda_info_(lambda_info)
-  , space_(gridSpaceOf(si))
+  , space_(&requireGridSpace(si, "AcquisitionCostObjective"))
 {
-  if (space_ == nullptr)
-    throw std::invalid_argument("AcquisitionCostObjective: the state space is not a GridStateSpace");
   validateLambdas(lambda_len, lambda_info);
   const std::size_t n = space_->graph()->size();
   if (static_cast<std::size_t>(acquisition.size()) != n)
@@ -64,6 +65,14 @@ AcquisitionCostObjective::AcquisitionCostObjective(const ob::SpaceInformationPtr
                                 " values, the feasible set has " + std::to_string(n) + " cells");
   normalized_ = std::make_shared<const FeasibleVector>(normalizeAcquisition(acquisition));
   description_ = "A-UCB* acquisition cost (lambda_len - lambda_info * a) per metre";
+  // Informed planners (BIT*, informed RRT*, rejection sampling) prune by cost-to-come + cost-to-go; without this
+  // bound they take every state for a possible goal and BIT* tries straight edges to the goal only.
+  setCostToGoHeuristic([this](const ob::State* s, const ob::Goal* goal) {
+    const auto* region = dynamic_cast<const ob::GoalRegion*>(goal);
+    if (region == nullptr)
+      return identityCost();
+    return ob::Cost(minCostFactor() * std::max(0.0, region->distanceGoal(s) - region->getThreshold()));
+  });
 }
 
 ob::Cost AcquisitionCostObjective::stateCost(const ob::State* s) const

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
 #include <ompl/base/PlannerData.h>
@@ -107,10 +106,7 @@ void checkNonNegativeFinite(double v, const char* name)
 
 AucbStarPlanner::AucbStarPlanner(const ob::SpaceInformationPtr& si, const std::string& name) : ob::Planner(si, name)
 {
-  space_ = gridSpaceOf(si);
-  if (space_ == nullptr)
-    throw std::invalid_argument("AucbStarPlanner: needs a SpaceInformation over a GridStateSpace "
-                                "(see makeGridSpaceInformation)");
+  space_ = &requireGridSpace(si, "AucbStarPlanner");
   graph_ = space_->graph();
   search_.setGraph(graph_);
 
@@ -177,6 +173,12 @@ void AucbStarPlanner::invalidateOwnObjective()
   // The objective setup() built from the map and the lambdas is stale: have checkValidity() rebuild it.
   if (own_objective_ && pdef_ && pdef_->getOptimizationObjective() == own_objective_)
     setup_ = false;
+}
+
+void AucbStarPlanner::setProblemDefinition(const ob::ProblemDefinitionPtr& pdef)
+{
+  Planner::setProblemDefinition(pdef);
+  setup_ = false;  // opt_ belongs to the previous problem
 }
 
 void AucbStarPlanner::setup()
@@ -346,110 +348,6 @@ ob::PlannerStatus AucbStarPlanner::solve(const ob::PlannerTerminationCondition& 
   OMPL_DEBUG("%s: %zu expansions, %zu path states, cost %g%s", getName().c_str(), res.expansions, cells.size(),
              cost.value(), approximate ? " (approximate)" : "");
   return {approximate ? ob::PlannerStatus::APPROXIMATE_SOLUTION : ob::PlannerStatus::EXACT_SOLUTION};
-}
-
-CellPlan AucbStarPlanner::planCells(int start, int goal, const FeasibleVector& acquisition, const world::Cell* goal_cell)
-{
-  const int n = static_cast<int>(graph_->size());
-  if (acquisition.size() != n)
-    throw std::invalid_argument("AucbStarPlanner::planCells: acquisition has " + std::to_string(acquisition.size()) +
-                                " values, the feasible set has " + std::to_string(n) + " cells");
-  validateLambdas(lambda_len_, lambda_info_);
-  CellPlan out;
-  if (start < 0 || start >= n)
-  {
-    out.status = PlanStatus::kStartInvalid;
-    out.message = "start F index " + std::to_string(start) + " is not in F; nothing planned";
-    return out;
-  }
-
-  // Normalise into the reused factor buffer with the very operations of normalizeAcquisition + costFactor, so the
-  // numbers equal those of an AcquisitionCostObjective built from the same map.
-  double lo = std::numeric_limits<double>::infinity();
-  double hi = -lo;
-  int argmax = 0;
-  for (int k = 0; k < n; ++k)
-  {
-    const double v = acquisition[k];
-    if (!std::isfinite(v))
-      throw std::invalid_argument("AucbStarPlanner::planCells: acquisition value at F index " + std::to_string(k) +
-                                  " is not finite");
-    lo = std::min(lo, v);
-    if (v > hi)
-    {
-      hi = v;
-      argmax = k;
-    }
-  }
-  factor_.resize(n);
-  if (hi > lo)
-  {
-    const double span = hi - lo;
-    for (int k = 0; k < n; ++k)
-      factor_[k] = lambda_len_ - lambda_info_ * std::min(1.0, std::max(0.0, (acquisition[k] - lo) / span));
-  }
-  else
-  {
-    factor_.setConstant(lambda_len_ - lambda_info_ * 0.0);
-  }
-
-  if (goal < 0 || goal >= n)
-  {
-    const int snapped = goal_cell != nullptr ? graph_->nearestIndex(*goal_cell) : argmax;
-    std::ostringstream msg;
-    msg << "target ";
-    if (goal_cell != nullptr)
-      msg << "cell (" << goal_cell->i << ", " << goal_cell->j << ")";
-    else
-      msg << "F index " << goal;
-    msg << " is not in F; planning to " << (goal_cell != nullptr ? "the nearest F cell" : "the acquisition argmax")
-        << " (" << graph_->cellI(snapped) << ", " << graph_->cellJ(snapped) << ")";
-    out.status = PlanStatus::kTargetOutsideF;
-    out.message = msg.str();
-    goal = snapped;
-  }
-  if (goal == start)
-  {
-    out.status = PlanStatus::kTargetIsStart;
-    out.message = "target equals the start cell; nothing to plan";
-    out.path = {start};
-    out.goal = start;
-    return out;
-  }
-
-  const SearchOutcome res = search_.run(
-      start, connectivity_, makeFactorPolicy(*graph_, factor_.data(), lambda_len_ - lambda_info_, connectivity_, goal),
-      [goal](int k) { return k == goal; }, []() { return false; });
-  out.expansions = res.expansions;
-  int end = goal;
-  if (!res.reached)
-  {
-    // Unreachable (possible with 4-connectivity): best acquisition among the cells the search did reach.
-    end = -1;
-    for (int k : search_.expanded())
-      if (k != start && (end < 0 || factor_[k] < factor_[end]))
-        end = k;
-    std::ostringstream msg;
-    msg << "target (" << graph_->cellI(goal) << ", " << graph_->cellJ(goal) << ") is unreachable from ("
-        << graph_->cellI(start) << ", " << graph_->cellJ(start) << ") with " << connectivity_ << "-connectivity; ";
-    if (end < 0)
-    {
-      msg << "no other cell is reachable, staying";
-      out.status = PlanStatus::kNoMotion;
-      out.message = msg.str();
-      out.path = {start};
-      out.goal = start;
-      return out;
-    }
-    msg << "planning to the best reachable cell (" << graph_->cellI(end) << ", " << graph_->cellJ(end) << ")";
-    out.status = PlanStatus::kTargetUnreachable;
-    out.message = msg.str();
-  }
-  out.goal = end;
-  out.path = search_.pathTo(end);
-  out.cost = search_.costTo(end);
-  out.length_m = pathLengthMetres(*graph_, out.path);
-  return out;
 }
 
 void AucbStarPlanner::clear()

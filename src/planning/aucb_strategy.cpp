@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "active_jammer_localization/planning/aucb_strategy.h"
 
+#include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "active_jammer_localization/planning/acquisition_cost_objective.h"
 #include "active_jammer_localization/planning/path_budget.h"
+#include "active_jammer_localization/planning/planner_factory.h"
 
 namespace active_jammer_localization
 {
@@ -28,12 +31,27 @@ int argmaxExcept(const FeasibleVector& a, int skip)
       best = static_cast<int>(k);
   return best;
 }
+
+GridPlannerParams plannerParamsOf(const StrategyParams& p)
+{
+  GridPlannerParams g;
+  g.planner = p.planner;
+  g.lambda_len = p.lambda_len;
+  g.lambda_info = p.lambda_info;
+  g.connectivity = p.connectivity;
+  g.time_limit_s = p.planner_time_limit_s;
+  return g;
+}
 }  // namespace
 
 AucbStrategy::AucbStrategy(const StrategyParams& params, bool unlimited)
   : SamplingStrategy(unlimitedIf(params, unlimited)), unlimited_(unlimited)
 {
   validateLambdas(params.lambda_len, params.lambda_info);
+  checkGeometricPlannerName(params.planner);
+  if (!(params.planner_time_limit_s > 0.0) || !std::isfinite(params.planner_time_limit_s))
+    throw std::invalid_argument("sampling strategy: planner_time_limit_s must be finite and > 0, got " +
+                                std::to_string(params.planner_time_limit_s));
 }
 
 void AucbStrategy::bind(const world::FeasibleSet& feasible)
@@ -41,10 +59,7 @@ void AucbStrategy::bind(const world::FeasibleSet& feasible)
   const world::GridGeometry& g = feasible.geometry();
   if (planner_ && bound_ == &feasible && bound_size_ == feasible.size() && bound_nx_ == g.nx && bound_ny_ == g.ny)
     return;
-  planner_ = std::make_shared<AucbStarPlanner>(makeGridSpaceInformation(feasible));
-  planner_->setLambdaLen(params_.lambda_len);
-  planner_->setLambdaInfo(params_.lambda_info);
-  planner_->setConnectivity(params_.connectivity);
+  planner_ = std::make_unique<GridPathPlanner>(std::make_shared<const GridGraph>(feasible), plannerParamsOf(params_));
   bound_ = &feasible;
   bound_size_ = feasible.size();
   bound_nx_ = g.nx;
@@ -94,17 +109,24 @@ void AucbStrategy::plan(const world::FeasibleSet& feasible, int agent, const Fea
     }
   }
 
-  CellPlan plan = planner_->planCells(agent, goal, acquisition);
-  if (plan.status != PlanStatus::kOk && plan.status != PlanStatus::kTargetIsStart)
+  const GridPlan plan = planner_->plan(agent, goal, acquisition);
+  if (!plan.exact)
   {
+    // Only a sampling planner can miss the goal: F is one connected region, which AUCBStar searches completely.
     if (out.status == PlanStatus::kOk)
-      out.status = plan.status;
+      out.status = PlanStatus::kTimeout;
     if (!msg.str().empty())
       msg << "; ";
-    msg << plan.message;
+    const world::Cell& end = feasible.cell(plan.path.back());
+    msg << planner_->params().planner << " did not reach the target (" << feasible.cell(goal).i << ", "
+        << feasible.cell(goal).j << ") within " << planner_->params().time_limit_s << " s ("
+        << plan.status.asString() << "); "
+        << (plan.path.size() > 1 ? "driving its approximate path to (" + std::to_string(end.i) + ", " +
+                                       std::to_string(end.j) + ")"
+                                 : std::string("staying"));
   }
   out.message = msg.str();
-  out.target = plan.goal;
+  out.target = goal;
   out.plan_cost = plan.cost;
   out.path = cutPath(plan.path, budget_steps);
   out.waypoints = subsampleWaypoints(out.path, measurements);

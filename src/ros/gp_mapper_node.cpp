@@ -199,7 +199,7 @@ void GpMapperNode::resetModel()
   readings_.clear();
   pending_ = 0;
   best_rss_ = -std::numeric_limits<double>::infinity();
-  last_step_ = localization::StepResult();
+  last_acquire_ = localization::AcquireResult();
   const std::string log = status_.reading_log;
   status_ = MapperStatus();
   status_.reading_log = log;
@@ -297,8 +297,8 @@ bool GpMapperNode::ingest()
 {
   if (!localizer_->update())
     return false;
-  // plan() computes the acquisition map over F and, with the exploitation steps, the target; the path it plans is
-  // not used (aucb_planner plans from the tf2 pose), but the local step needs to know where the robot is.
+  // acquire() computes the acquisition map over F and, with the exploitation steps, the target; aucb_planner plans
+  // the path from the tf2 pose. The local step needs to know where the robot is.
   try
   {
     const geometry_msgs::TransformStamped t = tf_->lookupTransform(frame_id_, robot_frame_, ros::Time(0));
@@ -309,7 +309,7 @@ bool GpMapperNode::ingest()
     ROS_DEBUG_STREAM_THROTTLE(5.0, pnh_.getNamespace() << ": no robot pose " << frame_id_ << " -> " << robot_frame_
                                                        << " (" << e.what() << "); the model keeps its last agent cell");
   }
-  last_step_ = localizer_->plan();
+  last_acquire_ = localizer_->acquire();
   pending_ = 0;
   events_.push_back(LogEvent{LogEvent::Type::kUpdate, {}});
   return true;
@@ -353,9 +353,9 @@ void GpMapperNode::publishOutputs()
         boost::make_shared<FloatGrid>(toFloatGrid(world_, acq, params_.acquisition, "dBm", frame_id_, stamp));
     raw->readings = static_cast<std::uint32_t>(L.readings());
     raw->update = static_cast<std::uint32_t>(L.updates());
-    raw->has_target = last_step_.exploit || last_step_.local;  // the planner plans to it instead of the argmax
+    raw->has_target = last_acquire_.target.has_value();  // the planner plans to it instead of the argmax
     if (raw->has_target)
-      raw->target = cellCenter(world_.geometry(), last_step_.target);
+      raw->target = cellCenter(world_.geometry(), *last_acquire_.target);
     if (acquisition_callback_)
       acquisition_callback_(raw);
     acquisition_raw_pub_.publish(FloatGridConstPtr(raw));  // intra-process subscribers get the pointer

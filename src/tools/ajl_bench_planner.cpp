@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// ajl_bench_planner: A-UCB* (AucbStarPlanner::planCells) against a plain textbook Dijkstra on the same grid graph
+// ajl_bench_planner: A-UCB* (AucbStarPlanner through GridPathPlanner, i.e. solve()) against a plain textbook Dijkstra on the same grid graph
 // and against OMPL's RRT* (same space, same objective, time limit) on a ~500 x 500 cell city with a UCB map.
 // Benchmark, not a test: it prints the measured figures side by side; the last line is the summary
 //   planner_bench: aucb_ms=<median> dijkstra_ms=<median> aucb_vs_dijkstra=<ratio> rrtstar_cost_over_aucb=<ratio>
@@ -27,7 +27,9 @@
 #include "active_jammer_localization/gp/gp_regressor.h"
 #include "active_jammer_localization/gp/hyperparameter_fitter.h"
 #include "active_jammer_localization/planning/acquisition_cost_objective.h"
-#include "active_jammer_localization/planning/aucb_star_planner.h"
+#include "active_jammer_localization/planning/grid_path_planner.h"
+#include "active_jammer_localization/planning/grid_search.h"
+#include "active_jammer_localization/planning/grid_state_space.h"
 #include "active_jammer_localization/world/world_model.h"
 
 namespace ob = ompl::base;
@@ -214,7 +216,7 @@ BenchMap syntheticMap(const Options& opt)
 /**
  * Plain textbook Dijkstra on the same GridGraph and the same edge costs: std::priority_queue with lazy deletion,
  * per-call distance/parent arrays, no heuristic, stops when the goal is settled. Normalises the map per call, as
- * planCells does.
+ * the planner's objective does.
  */
 double plainDijkstra(const planning::GridGraph& g, const Eigen::VectorXd& acq, double ll, double li, int start,
                      int goal, std::size_t* settled_out)
@@ -299,10 +301,11 @@ int run(const Options& opt)
 
   const auto t_graph = std::chrono::steady_clock::now();
   const auto graph = std::make_shared<const planning::GridGraph>(m.feasible);
-  const ob::SpaceInformationPtr si = planning::makeGridSpaceInformation(graph);
-  auto planner = std::make_shared<planning::AucbStarPlanner>(si);
-  planner->setLambdaLen(opt.lambda_len);
-  planner->setLambdaInfo(opt.lambda_info);
+  planning::GridPlannerParams planner_params;
+  planner_params.lambda_len = opt.lambda_len;
+  planner_params.lambda_info = opt.lambda_info;
+  auto planner = std::make_shared<planning::GridPathPlanner>(graph, planner_params);
+  const ob::SpaceInformationPtr& si = planner->spaceInformation();
   std::printf("graph: %zu directed edges, built in %.1f ms; lambda_len %.3g lambda_info %.3g\n", graph->edgeCount(),
               msSince(t_graph), opt.lambda_len, opt.lambda_info);
 
@@ -320,7 +323,7 @@ int run(const Options& opt)
   }
 
   // Warm-up (first-call allocation of the reused buffers), then the timed queries, interleaved per query.
-  planner->planCells(starts[0], goal, m.ucb);
+  planner->plan(starts[0], goal, m.ucb);
   std::vector<double> t_aucb, t_dijk, t_core, steps, exp_aucb, exp_dijk;
   double worst_rel = 0.0;
   planning::GridSearch core(graph);
@@ -330,12 +333,12 @@ int run(const Options& opt)
     // Each method runs `repeats` times per query and keeps its fastest run: the machine is shared, and the minimum
     // is the least disturbed estimate of a method's own cost. Methods alternate, so drifts hit all of them alike.
     double best_aucb = 1e300, best_dijk = 1e300, best_core = 1e300, ref = 0.0;
-    planning::CellPlan plan;
+    planning::GridPlan plan;
     std::size_t settled = 0;
     for (int r = 0; r < opt.repeats; ++r)
     {
       auto t0 = std::chrono::steady_clock::now();
-      plan = planner->planCells(s, goal, m.ucb);
+      plan = planner->plan(s, goal, m.ucb);
       best_aucb = std::min(best_aucb, msSince(t0));
       t0 = std::chrono::steady_clock::now();
       ref = plainDijkstra(*graph, m.ucb, opt.lambda_len, opt.lambda_info, s, goal, &settled);
@@ -373,7 +376,7 @@ int run(const Options& opt)
   int solved = 0;
   for (int q = 0; q < std::min<int>(opt.rrt_queries, starts.size()); ++q)
   {
-    const planning::CellPlan plan = planner->planCells(starts[q], goal, m.ucb);
+    const planning::GridPlan plan = planner->plan(starts[q], goal, m.ucb);
     const double aucb_cost = toPath(si, plan.path).cost(objective).value();
     og::SimpleSetup ss(si);
     ob::ScopedState<> s(si->getStateSpace()), g(si->getStateSpace());

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "active_jammer_localization/planning/acquisition_cost_objective.h"
+#include "active_jammer_localization/planning/grid_space_information.h"
 #include "active_jammer_localization/planning/grid_state_space.h"
 #include "planning_test_utils.h"
 

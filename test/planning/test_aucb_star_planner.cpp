@@ -12,6 +12,9 @@
 
 #include "active_jammer_localization/planning/acquisition_cost_objective.h"
 #include "active_jammer_localization/planning/aucb_star_planner.h"
+#include "active_jammer_localization/planning/grid_space_information.h"
+#include "active_jammer_localization/planning/grid_state_space.h"
+#include "active_jammer_localization/planning/path_budget.h"
 #include "planning_test_utils.h"
 
 namespace ob = ompl::base;
@@ -22,13 +25,40 @@ namespace world = active_jammer_localization::world;
 
 namespace
 {
-AucbStarPlannerPtr makePlanner(const RandomGrid& g, double lambda_len, double lambda_info, int connectivity = 8)
+/** One solve() of a fresh AucbStarPlanner on its own problem definition, as F indices. */
+struct Solved
 {
-  auto planner = std::make_shared<AucbStarPlanner>(makeGridSpaceInformation(g.feasible));
-  planner->setLambdaLen(lambda_len);
-  planner->setLambdaInfo(lambda_info);
-  planner->setConnectivity(connectivity);
-  return planner;
+  ob::PlannerStatus status;
+  IndexPath path;
+  double cost = 0.0;
+  std::size_t expansions = 0;
+};
+
+Solved solveCells(const RandomGrid& g, const Eigen::VectorXd& acquisition, double lambda_len, double lambda_info,
+                  int start, int goal, int connectivity = 8)
+{
+  const ob::SpaceInformationPtr si = makeGridSpaceInformation(g.feasible);
+  const GridStateSpace* space = gridSpaceOf(si);
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> s(si->getStateSpace()), t(si->getStateSpace());
+  space->setIndex(s.get(), start);
+  space->setIndex(t.get(), goal);
+  pdef->setStartAndGoalStates(s, t);
+  auto objective = std::make_shared<AcquisitionCostObjective>(si, acquisition, lambda_len, lambda_info);
+  pdef->setOptimizationObjective(objective);
+  AucbStarPlanner planner(si);
+  planner.setConnectivity(connectivity);
+  planner.setProblemDefinition(pdef);
+  Solved out;
+  out.status = planner.solve(ob::plannerNonTerminatingCondition());
+  out.expansions = planner.search().expanded().size();
+  if (const ob::PathPtr p = pdef->getSolutionPath())
+  {
+    for (const ob::State* st : p->as<og::PathGeometric>()->getStates())
+      out.path.push_back(space->indexOf(st));
+    out.cost = p->cost(objective).value();
+  }
+  return out;
 }
 
 /** Edge costs recomputed independently along a path; also asserts each step is legal. */
@@ -81,29 +111,22 @@ TEST_F(AucbStarPlannerTest, MatchesBruteForceDijkstraOnRandomGrids)
     const double lambda_len = 0.5 + 2.5 * u01(rng);
     const double lambda_info = (trial % 5 == 0 ? 0.0 : 0.99 * u01(rng)) * lambda_len;
     const int connectivity = trial % 4 == 3 ? 4 : 8;
-    auto planner = makePlanner(g, lambda_len, lambda_info, connectivity);
     std::uniform_int_distribution<int> cell(0, static_cast<int>(g.feasible.size()) - 1);
     const int start = cell(rng);
     int goal = cell(rng);
     if (goal == start)
       goal = (start + 1) % static_cast<int>(g.feasible.size());
     const std::vector<double> ref = ajl_test::bruteForceDijkstra(g, start, lambda_len, lambda_info, connectivity);
-    const CellPlan plan = planner->planCells(start, goal, g.acquisition);
+    const Solved plan = solveCells(g, g.acquisition, lambda_len, lambda_info, start, goal, connectivity);
     SCOPED_TRACE("trial " + std::to_string(trial));
     ASSERT_FALSE(plan.path.empty());
     EXPECT_EQ(plan.path.front(), start);
-    if (std::isinf(ref[goal]))
-    {
-      ADD_FAILURE() << "F is connected: every goal must be reachable";
-    }
-    else
-    {
-      EXPECT_EQ(plan.status, PlanStatus::kOk) << plan.message;
-      EXPECT_EQ(plan.goal, goal);
-      ++cases;
-    }
-    EXPECT_EQ(plan.path.back(), plan.goal);
-    EXPECT_NEAR(plan.cost, ref[plan.goal], 1e-9 * (1.0 + ref[plan.goal]));
+    // F is one connected region (in both connectivities): every goal is reachable.
+    ASSERT_FALSE(std::isinf(ref[goal]));
+    EXPECT_EQ(plan.status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(plan.path.back(), goal);
+    ++cases;
+    EXPECT_NEAR(plan.cost, ref[goal], 1e-9 * (1.0 + ref[goal]));
     EXPECT_NEAR(pathCost(g, plan.path, lambda_len, lambda_info, connectivity), plan.cost, 1e-9 * (1.0 + plan.cost));
   }
   EXPECT_GE(cases, 300);
@@ -113,13 +136,12 @@ TEST_F(AucbStarPlannerTest, LambdaInfoZeroGivesShortestPath)
 {
   // Open grid: the shortest 8-connected path is the octile distance.
   const RandomGrid open = ajl_test::makeOpenGrid(30, 20, 2.0);
-  auto planner = makePlanner(open, 1.0, 0.0);
   const int start = open.feasible.indexOf(world::Cell{2, 3});
   const int goal = open.feasible.indexOf(world::Cell{27, 15});
   Eigen::VectorXd wild = Eigen::VectorXd::LinSpaced(open.feasible.size(), -5.0, 9.0);
-  const CellPlan plan = planner->planCells(start, goal, wild);
+  const Solved plan = solveCells(open, wild, 1.0, 0.0, start, goal);
   const double octile = 2.0 * (25 - 12 + 12 * std::sqrt(2.0));
-  EXPECT_NEAR(plan.length_m, octile, 1e-9);
+  EXPECT_NEAR(pathLengthMetres(GridGraph(open.feasible), plan.path), octile, 1e-9);
   EXPECT_NEAR(plan.cost, octile, 1e-9);
 
   // Random obstacles: the length equals the brute-force shortest path (lambda_len = 1, lambda_info = 0).
@@ -129,12 +151,11 @@ TEST_F(AucbStarPlannerTest, LambdaInfoZeroGivesShortestPath)
     const RandomGrid g = ajl_test::makeRandomGrid(rng, 25, 25, 0.3);
     if (g.feasible.size() < 2)
       continue;
-    auto p = makePlanner(g, 1.0, 0.0);
     const int s = 0;
     const int t = static_cast<int>(g.feasible.size()) - 1;
-    const CellPlan pl = p->planCells(s, t, g.acquisition);
+    const Solved pl = solveCells(g, g.acquisition, 1.0, 0.0, s, t);
     const std::vector<double> ref = ajl_test::bruteForceDijkstra(g, s, 1.0, 0.0);
-    EXPECT_NEAR(pl.length_m, ref[t], 1e-9 * (1.0 + ref[t]));
+    EXPECT_NEAR(pathLengthMetres(GridGraph(g.feasible), pl.path), ref[t], 1e-9 * (1.0 + ref[t]));
   }
 }
 
@@ -153,13 +174,13 @@ TEST_F(AucbStarPlannerTest, RaisingLambdaInfoRoutesThroughHighAcquisition)
       s += acq[k];
     return s / p.size();
   };
-  auto planner = makePlanner(g, 1.0, 0.0);
-  const CellPlan straight = planner->planCells(start, goal, acq);
-  planner->setLambdaInfo(0.9);
-  const CellPlan informed = planner->planCells(start, goal, acq);
+  const GridGraph graph(g.feasible);
+  const Solved straight = solveCells(g, acq, 1.0, 0.0, start, goal);
+  const Solved informed = solveCells(g, acq, 1.0, 0.9, start, goal);
   EXPECT_DOUBLE_EQ(meanAcq(straight.path), 0.0);
   EXPECT_GT(meanAcq(informed.path), 0.4);
-  EXPECT_GT(informed.length_m, straight.length_m);  // the detour is longer but cheaper under the objective
+  // The detour is longer but cheaper under the objective.
+  EXPECT_GT(pathLengthMetres(graph, informed.path), pathLengthMetres(graph, straight.path));
   EXPECT_EQ(informed.path.back(), goal);
 }
 
@@ -186,16 +207,14 @@ TEST_F(AucbStarPlannerTest, WorksThroughSimpleSetup)
   og::PathGeometric& path = ss.getSolutionPath();
   EXPECT_TRUE(path.check());
 
-  // Same path and cost as the direct API and as the brute-force reference.
-  auto direct = makePlanner(g, 1.0, 0.6);
-  const CellPlan plan = direct->planCells(s, t, g.acquisition);
+  // Same path and cost as a planner used without SimpleSetup, and as the brute-force reference.
+  const Solved plan = solveCells(g, g.acquisition, 1.0, 0.6, s, t);
   ASSERT_EQ(path.getStateCount(), plan.path.size());
   for (std::size_t q = 0; q < plan.path.size(); ++q)
     EXPECT_EQ(space->indexOf(path.getState(q)), plan.path[q]);
   const double ref = ajl_test::bruteForceDijkstra(g, s, 1.0, 0.6)[t];
   EXPECT_NEAR(path.cost(objective).value(), ref, 1e-9 * ref);
-  EXPECT_NEAR(ss.getProblemDefinition()->getSolutionPath() ? path.cost(objective).value() : 0.0, plan.cost,
-              1e-9 * ref);
+  EXPECT_NEAR(path.cost(objective).value(), plan.cost, 1e-9 * ref);
 
   ob::PlannerData data(si);
   ss.getPlannerData(data);
@@ -294,44 +313,32 @@ TEST_F(AucbStarPlannerTest, PathLengthObjectiveGoesThroughOpt)
   EXPECT_NEAR(ss.getSolutionPath().length(), ref, 1e-9 * ref);
 }
 
-TEST_F(AucbStarPlannerTest, DegenerateRequestsAreHandled)
+TEST_F(AucbStarPlannerTest, NewProblemDefinitionTakesItsObjective)
 {
-  // Note: without corner cutting every diagonal step has a two-step orthogonal detour, so F is 4-connected as well
-  // and kTargetUnreachable cannot be produced from a FeasibleSet; the other degenerate cases are checked here.
-  RandomGrid g = ajl_test::makeOpenGrid(5, 5);
-  g.obstacle[g.geometry.linear(world::Cell{2, 3})] = 1;
-  g.feasible = world::FeasibleSet(g.geometry, g.obstacle);
-  g.acquisition = Eigen::VectorXd::LinSpaced(g.feasible.size(), 0.0, 1.0);
-  auto planner = makePlanner(g, 1.0, 0.5, 4);
-  const int start = g.feasible.indexOf(world::Cell{0, 0});
-  const int far = g.feasible.indexOf(world::Cell{4, 4});
-
-  CellPlan p = planner->planCells(start, start, g.acquisition);
-  EXPECT_EQ(p.status, PlanStatus::kTargetIsStart);
-  EXPECT_FALSE(p.message.empty());
-  EXPECT_EQ(p.path, IndexPath{start});
-
-  const world::Cell wall{2, 3};
-  p = planner->planCells(start, -1, g.acquisition, &wall);
-  EXPECT_EQ(p.status, PlanStatus::kTargetOutsideF);
-  const world::Cell snapped = g.feasible.cell(p.goal);
-  EXPECT_EQ(std::abs(snapped.i - 2) + std::abs(snapped.j - 3), 1);
-  EXPECT_EQ(p.path.back(), p.goal);
-
-  p = planner->planCells(start, 1000, g.acquisition);  // no cell given: the acquisition argmax
-  EXPECT_EQ(p.status, PlanStatus::kTargetOutsideF);
-  EXPECT_EQ(p.goal, static_cast<int>(g.feasible.size()) - 1);
-
-  p = planner->planCells(-3, far, g.acquisition);
-  EXPECT_EQ(p.status, PlanStatus::kStartInvalid);
-  EXPECT_TRUE(p.path.empty());
-
-  EXPECT_THROW(planner->planCells(start, far, Eigen::VectorXd::Zero(3)), std::invalid_argument);
-  Eigen::VectorXd bad = g.acquisition;
-  bad[1] = std::nan("");
-  EXPECT_THROW(planner->planCells(start, far, bad), std::invalid_argument);
-  planner->setLambdaInfo(1.0);  // == lambda_len: zero-cost edges would break A*
-  EXPECT_THROW(planner->planCells(start, far, g.acquisition), std::invalid_argument);
+  // One planner instance, two problems with different objectives: the second solve() must not reuse the first one's.
+  const RandomGrid g = ajl_test::makeOpenGrid(21, 11, 2.0);
+  Eigen::VectorXd acq = Eigen::VectorXd::Zero(g.feasible.size());
+  for (int i = 0; i < 21; ++i)
+    acq[g.feasible.indexOf(world::Cell{i, 9})] = 1.0;
+  const ob::SpaceInformationPtr si = makeGridSpaceInformation(g.feasible);
+  AucbStarPlanner planner(si);
+  ob::ScopedState<> s(si->getStateSpace()), t(si->getStateSpace());
+  gridSpaceOf(si)->setCell(s.get(), world::Cell{0, 5});
+  gridSpaceOf(si)->setCell(t.get(), world::Cell{20, 5});
+  std::vector<std::size_t> lengths;
+  for (double lambda_info : {0.0, 0.9, 0.0})
+  {
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(s, t);
+    pdef->setOptimizationObjective(std::make_shared<AcquisitionCostObjective>(si, acq, 1.0, lambda_info));
+    planner.setProblemDefinition(pdef);
+    ASSERT_EQ(planner.solve(ob::plannerNonTerminatingCondition()), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(planner.getProblemDefinition()->getOptimizationObjective(), pdef->getOptimizationObjective());
+    lengths.push_back(pdef->getSolutionPath()->as<og::PathGeometric>()->getStateCount());
+  }
+  EXPECT_EQ(lengths[0], 21u);  // straight along row 5
+  EXPECT_GT(lengths[1], lengths[0]);  // the detour through row 9
+  EXPECT_EQ(lengths[2], lengths[0]);
 }
 
 TEST_F(AucbStarPlannerTest, RespectsTheTerminationCondition)

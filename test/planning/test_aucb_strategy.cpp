@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "active_jammer_localization/planning/aucb_strategy.h"
+#include "active_jammer_localization/planning/cell_path.h"
 #include "active_jammer_localization/planning/path_budget.h"
 #include "planning_test_utils.h"
 
@@ -20,7 +21,7 @@ TEST(AucbStrategy, CutsAtDeltaAndMeasuresAtUniformWaypoints)
   p.measurements = 2;
   AucbStrategy limited(p);
   AucbStrategy unlimited(p, true);
-  AucbStarPlanner reference(makeGridSpaceInformation(g.feasible));
+  GridPathPlanner reference(std::make_shared<const GridGraph>(g.feasible), GridPlannerParams());
   int cut_cases = 0;
   for (int trial = 0; trial < 30; ++trial)
   {
@@ -34,7 +35,7 @@ TEST(AucbStrategy, CutsAtDeltaAndMeasuresAtUniformWaypoints)
       continue;
     const StrategyResult r = limited.next(g.feasible, agent, acq, rng);
     const StrategyResult full = unlimited.next(g.feasible, agent, acq, rng);
-    const CellPlan plan = reference.planCells(agent, static_cast<int>(argmax), acq);
+    const GridPlan plan = reference.plan(agent, static_cast<int>(argmax), acq);
     EXPECT_EQ(r.status, PlanStatus::kOk) << r.message;
     // aucb_inf walks the whole optimal path to x_c = argmax.
     EXPECT_EQ(full.path, plan.path);
@@ -122,4 +123,55 @@ TEST(AucbStrategy, SingleCellWorldStays)
   EXPECT_EQ(r.status, PlanStatus::kNoMotion);
   EXPECT_EQ(r.agent, 0);
   EXPECT_EQ(r.waypoints, (IndexPath{0, 0}));
+}
+
+TEST(AucbStrategy, SamplingPlannerDrivesAValidCellPath)
+{
+  // RRTstar on the A-UCB* objective: the path the agent walks is an 8-connected cell path on F that starts at the
+  // agent, and with time to spare it reaches the argmax (the last waypoint is the end of the walked path).
+  auto g = ajl_test::makeOpenGrid(30, 20);
+  for (int j = 0; j < 15; ++j)
+    g.obstacle[g.geometry.linear(world::Cell{14, j})] = 1;
+  g.feasible = world::FeasibleSet(g.geometry, g.obstacle);
+  Eigen::VectorXd acq = Eigen::VectorXd::Zero(g.feasible.size());
+  const int agent = g.feasible.indexOf(world::Cell{3, 3});
+  const int peak = g.feasible.indexOf(world::Cell{26, 3});
+  acq[peak] = 1.0;
+  StrategyParams p;
+  p.planner = "RRTstar";
+  p.planner_time_limit_s = 0.5;
+  AucbStrategy s(p, true);
+  std::mt19937 rng(0);
+  const StrategyResult r = s.next(g.feasible, agent, acq, rng);
+  EXPECT_TRUE(r.status == PlanStatus::kOk || r.status == PlanStatus::kTimeout) << r.message;
+  ASSERT_GE(r.path.size(), 2u);
+  EXPECT_EQ(r.path.front(), agent);
+  EXPECT_TRUE(isCellPath(*s.planner()->graph(), r.path));
+  EXPECT_EQ(r.target, peak);
+  if (r.status == PlanStatus::kOk)
+  {
+    EXPECT_EQ(r.path.back(), peak);
+  }
+  EXPECT_EQ(r.waypoints.back(), r.path.back());
+}
+
+TEST(AucbStrategy, UnknownPlannerNameIsRejected)
+{
+  StrategyParams p;
+  p.planner = "RRTStar";  // wrong case
+  try
+  {
+    AucbStrategy s(p);
+    FAIL() << "an unknown planner name must throw";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'RRTStar'"), std::string::npos) << what;
+    EXPECT_NE(what.find("RRTstar"), std::string::npos) << what;  // the known names are listed
+    EXPECT_NE(what.find("AUCBStar"), std::string::npos) << what;
+  }
+  p.planner = "AUCBStar";
+  p.planner_time_limit_s = 0.0;
+  EXPECT_THROW(AucbStrategy{p}, std::invalid_argument);
 }

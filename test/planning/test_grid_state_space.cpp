@@ -1,113 +1,65 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <gtest/gtest.h>
 
-#include <random>
+#include <memory>
 
-#include <ompl/geometric/SimpleSetup.h>
-#include <ompl/geometric/planners/rrt/RRTstar.h>
-#include <ompl/util/Console.h>
+#include <ompl/base/ScopedState.h>
 
-#include "active_jammer_localization/planning/acquisition_cost_objective.h"
+#include "active_jammer_localization/planning/feasible_cell_state_sampler.h"
 #include "active_jammer_localization/planning/grid_state_space.h"
 #include "planning_test_utils.h"
 
 namespace ob = ompl::base;
-namespace og = ompl::geometric;
 using namespace active_jammer_localization::planning;
 namespace world = active_jammer_localization::world;
 
-TEST(GridStateSpace, ValidityIsMembershipOfF)
+TEST(GridStateSpace, MapsStatesToCellsAndFIndices)
 {
-  // A closed courtyard (free, not in F) and a wall.
-  auto g = ajl_test::makeOpenGrid(9, 9);
-  for (int i = 5; i <= 7; ++i)
-    for (int j = 5; j <= 7; ++j)
-      if (i != 6 || j != 6)
-        g.obstacle[g.geometry.linear(world::Cell{i, j})] = 1;
+  auto g = ajl_test::makeOpenGrid(6, 4, 2.0);
+  g.obstacle[g.geometry.linear(world::Cell{2, 1})] = 1;
   g.feasible = world::FeasibleSet(g.geometry, g.obstacle);
-  const auto si = makeGridSpaceInformation(g.feasible);
-  const auto* space = gridSpaceOf(si);
-  ASSERT_NE(space, nullptr);
-  ob::ScopedState<> s(si->getStateSpace());
-  space->setCell(s.get(), world::Cell{1, 1});
-  EXPECT_TRUE(si->isValid(s.get()));
-  EXPECT_EQ(space->cellOf(s.get()), (world::Cell{1, 1}));
-  space->setCell(s.get(), world::Cell{5, 5});
-  EXPECT_FALSE(si->isValid(s.get()));
-  space->setCell(s.get(), world::Cell{6, 6});  // courtyard
-  EXPECT_FALSE(si->isValid(s.get()));
-  EXPECT_EQ(space->indexOf(s.get()), -1);
-}
-
-TEST(GridStateSpace, NeighbourMotionsMatchStepAllowed)
-{
-  std::mt19937 rng(17);
-  for (int trial = 0; trial < 10; ++trial)
+  auto graph = std::make_shared<const GridGraph>(g.feasible);
+  auto space = std::make_shared<GridStateSpace>(graph);
+  // Bounds are the grid extent in the map frame (origin 0, 6 x 4 cells of 2 m).
+  EXPECT_DOUBLE_EQ(space->getBounds().low[0], 0.0);
+  EXPECT_DOUBLE_EQ(space->getBounds().high[0], 12.0);
+  EXPECT_DOUBLE_EQ(space->getBounds().high[1], 8.0);
+  ob::ScopedState<> s(space);
+  for (int k = 0; k < static_cast<int>(g.feasible.size()); ++k)
   {
-    const auto g = ajl_test::makeRandomGrid(rng, 14, 14, 0.35);
-    const auto si = makeGridSpaceInformation(g.feasible);
-    const auto* space = gridSpaceOf(si);
-    ob::ScopedState<> a(si->getStateSpace()), b(si->getStateSpace());
-    for (std::size_t k = 0; k < g.feasible.size(); ++k)
-    {
-      const world::Cell c = g.feasible.cell(k);
-      space->setCell(a.get(), c);
-      for (int dj = -1; dj <= 1; ++dj)
-        for (int di = -1; di <= 1; ++di)
-        {
-          const world::Cell nb{c.i + di, c.j + dj};
-          if ((di == 0 && dj == 0) || !g.geometry.contains(nb))
-            continue;
-          space->setCell(b.get(), nb);
-          const bool expected = g.feasible.contains(nb) && world::stepAllowed(g.geometry, g.obstacle, c, nb);
-          EXPECT_EQ(si->checkMotion(a.get(), b.get()), expected);
-        }
-    }
+    space->setIndex(s.get(), k);
+    EXPECT_EQ(space->indexOf(s.get()), k);
+    EXPECT_EQ(space->cellOf(s.get()), g.feasible.cell(k));
   }
+  space->setCell(s.get(), world::Cell{2, 1});  // an obstacle: a cell, but no F index
+  EXPECT_EQ(space->cellOf(s.get()), (world::Cell{2, 1}));
+  EXPECT_EQ(space->indexOf(s.get()), -1);
+  s[0] = -0.5;  // off the grid
+  EXPECT_EQ(space->indexOf(s.get()), -1);
+  // Any point of a cell stands for it, not only its centre.
+  s[0] = 0.01;
+  s[1] = 1.99;
+  EXPECT_EQ(space->cellOf(s.get()), (world::Cell{0, 0}));
 }
 
-TEST(GridStateSpace, LongMotionThroughWallIsRejectedWithLastValidState)
+TEST(GridStateSpace, DefaultSamplerDrawsFeasibleCells)
 {
-  auto g = ajl_test::makeOpenGrid(10, 5);
-  for (int j = 0; j < 4; ++j)
-    g.obstacle[g.geometry.linear(world::Cell{5, j})] = 1;
-  g.feasible = world::FeasibleSet(g.geometry, g.obstacle);
-  const auto si = makeGridSpaceInformation(g.feasible);
-  const auto* space = gridSpaceOf(si);
-  ob::ScopedState<> a(si->getStateSpace()), b(si->getStateSpace()), last(si->getStateSpace());
-  space->setCell(a.get(), world::Cell{0, 1});
-  space->setCell(b.get(), world::Cell{9, 1});
-  std::pair<ob::State*, double> lv(last.get(), 0.0);
-  EXPECT_FALSE(si->getMotionValidator()->checkMotion(a.get(), b.get(), lv));
-  EXPECT_GT(lv.second, 0.0);
-  EXPECT_LT(lv.second, 1.0);
-  EXPECT_TRUE(si->isValid(last.get()));
-  EXPECT_EQ(space->cellOf(last.get()), (world::Cell{4, 1}));
-  // Over the top of the wall is free.
-  space->setCell(a.get(), world::Cell{0, 4});
-  space->setCell(b.get(), world::Cell{9, 4});
-  EXPECT_TRUE(si->checkMotion(a.get(), b.get()));
+  auto graph = std::make_shared<const GridGraph>(ajl_test::makeOpenGrid(3, 3).feasible);
+  auto space = std::make_shared<GridStateSpace>(graph);
+  EXPECT_NE(dynamic_cast<FeasibleCellStateSampler*>(space->allocDefaultStateSampler().get()), nullptr);
+  EXPECT_NE(dynamic_cast<FeasibleCellStateSampler*>(space->allocStateSampler().get()), nullptr);
 }
 
-TEST(GridStateSpace, RrtStarRunsOnTheSameSpaceAndObjective)
+TEST(GridStateSpace, RejectsEmptyGraphs)
 {
-  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-  auto g = ajl_test::makeOpenGrid(30, 30);
-  for (int j = 0; j < 22; ++j)
-    g.obstacle[g.geometry.linear(world::Cell{15, j})] = 1;
+  EXPECT_THROW(GridStateSpace(nullptr), std::invalid_argument);
+  auto g = ajl_test::makeOpenGrid(2, 2);
+  g.obstacle.assign(g.obstacle.size(), 1);
   g.feasible = world::FeasibleSet(g.geometry, g.obstacle);
-  g.acquisition = Eigen::VectorXd::LinSpaced(g.feasible.size(), 0.0, 1.0);
-  const auto si = makeGridSpaceInformation(g.feasible);
-  og::SimpleSetup ss(si);
-  ob::ScopedState<> s(si->getStateSpace()), t(si->getStateSpace());
-  gridSpaceOf(si)->setCell(s.get(), world::Cell{2, 2});
-  gridSpaceOf(si)->setCell(t.get(), world::Cell{27, 2});
-  ss.setStartAndGoalStates(s, t, 1.0);
-  ss.setOptimizationObjective(std::make_shared<AcquisitionCostObjective>(si, g.acquisition, 1.0, 0.5, true));
-  auto rrt = std::make_shared<og::RRTstar>(si);
-  rrt->setRange(10.0);
-  ss.setPlanner(rrt);
-  ss.solve(0.5);
-  ASSERT_TRUE(ss.haveExactSolutionPath());
-  EXPECT_TRUE(ss.getSolutionPath().check());  // every segment passes the grid motion validator
+  EXPECT_THROW(GridStateSpace(std::make_shared<const GridGraph>(g.feasible)), std::invalid_argument);
+  auto plain = std::make_shared<ob::RealVectorStateSpace>(2);
+  plain->setBounds(0.0, 1.0);
+  const auto si = std::make_shared<ob::SpaceInformation>(plain);
+  EXPECT_EQ(gridSpaceOf(si), nullptr);
+  EXPECT_THROW(requireGridSpace(si, "test"), std::invalid_argument);
 }

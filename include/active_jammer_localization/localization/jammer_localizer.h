@@ -73,6 +73,16 @@ struct StageTimes
   double plan_ms = 0.0;
 };
 
+/** @brief Outcome of one acquire(): where the exploitation steps want the next plan to go. */
+struct AcquireResult
+{
+  /** @brief Target chosen by the exploitation or the local exploitation step; absent = the strategy's own target
+   *         (the acquisition argmax for A-UCB*). */
+  std::optional<world::Cell> target;
+  bool exploit = false;  //!< the exploitation step chose the target
+  bool local = false;    //!< the local exploitation step chose the target
+};
+
 /** @brief Outcome of one plan() (or step()). */
 struct StepResult
 {
@@ -92,8 +102,9 @@ struct StepResult
  *
  * Use: addReading() for D0 and for every new reading, update() to ingest them (cold fit the first time, then a
  * refit every refit_every-th update and rank-b posterior updates in between), estimates(), then plan() for the next
- * path and waypoints (the agent moves to the path's end). step() = update() + plan(). Not thread-safe; one instance
- * per trial. The world must outlive the localizer.
+ * path and waypoints (the agent moves to the path's end). step() = update() + plan(); plan() = acquire() + the
+ * strategy. A node that plans elsewhere (gp_mapper) calls acquire() alone after each update(). Not thread-safe; one
+ * instance per trial. The world must outlive the localizer.
  */
 class JammerLocalizer
 {
@@ -115,7 +126,13 @@ public:
   /** @brief Ingest the queued readings into the surrogate and recompute the estimates. @return false when nothing
    *         was queued (no change). Fit failures keep the previous hyperparameters (counted in fitFailures()). */
   bool update();
-  /** @brief Acquisition over F and the strategy's path and waypoints; moves the agent to the path end. */
+  /**
+   * @brief Acquisition map over F (acquisitionMap()) and the exploitation / local exploitation target, no path; the
+   *        agent does not move. Call it once per update: the local step's patience counts its calls. Strategies
+   *        without an acquisition (rm, ris) get an empty result and no map.
+   */
+  AcquireResult acquire();
+  /** @brief acquire(), then the strategy's path and waypoints to its target; moves the agent to the path end. */
   StepResult plan();
   /** @brief update() then plan(). */
   StepResult step();
@@ -130,7 +147,7 @@ public:
   /** @brief Posterior mean over F [dBm] and variance [dB^2] (variance empty for rm/ris, which do not need it). */
   Eigen::VectorXd posteriorMean() const { return mean_; }
   Eigen::VectorXd posteriorVariance() const { return variance_; }
-  /** @brief Last acquisition map over F (empty before the first plan() or for rm/ris). */
+  /** @brief Last acquisition map over F (empty before the first acquire() or for rm/ris). */
   const Eigen::VectorXd& acquisitionMap() const { return acquisition_map_; }
   const gp::GpRegressor& model() const { return gp_; }
   const LocalizerParams& params() const { return params_; }
@@ -153,7 +170,7 @@ private:
   void fitAll(bool cold);
   void computeEstimates();
   /** @brief F index of the local exploitation target (LocalizerParams::local_every), -1 if none qualifies.
-   *  @param[in] best_y the best reading so far [dBm] (plan() has it already) */
+   *  @param[in] best_y the best reading so far [dBm] (acquire() has it already) */
   int localTarget(double best_y) const;
   Estimate cellEstimate(const world::Cell& c) const;
 

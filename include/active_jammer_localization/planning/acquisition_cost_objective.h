@@ -35,7 +35,8 @@ OMPL_CLASS_FORWARD(AcquisitionCostObjective);
  *
  * With the trapezoid rule of StateCostIntegralObjective (interpolation off, the default) the motion cost between two
  * cell centres is exactly c(x, x') = (lambda_len - lambda_info * (a~(x) + a~(x')) / 2) * |x - x'|, |x - x'| in metres
- * (Euclidean in map frame). motionCostHeuristic is (lambda_len - lambda_info) * |x - x'|: admissible, so A* is optimal.
+ * (Euclidean in map frame). motionCostHeuristic is (lambda_len - lambda_info) * |x - x'|: admissible, so A* is optimal;
+ * the cost-to-go heuristic (informed planners such as BIT*) is the same bound to a goal region.
  * States outside F get cost factor lambda_len (a~ = 0). Turn interpolation on for sampling planners whose edges span
  * many cells (RRT*): then the integral is subdivided at the space's valid-segment resolution.
  * The objective is immutable after construction: all methods are const.

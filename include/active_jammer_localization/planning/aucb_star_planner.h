@@ -18,25 +18,14 @@ namespace active_jammer_localization
 {
 namespace planning
 {
-/** @brief Result of AucbStarPlanner::planCells. */
-struct CellPlan
-{
-  PlanStatus status = PlanStatus::kOk;
-  std::string message;           //!< human-readable note for degenerate cases (empty when kOk)
-  IndexPath path;                //!< F indices, start .. goal (just {start} when nothing to move)
-  int goal = -1;                 //!< F index actually planned to (may differ from the request, see status)
-  double cost = 0.0;             //!< sum of edge costs c(x, x') along path (objective units)
-  double length_m = 0.0;         //!< metric length of path [m]
-  std::size_t expansions = 0;    //!< vertices expanded by the search
-};
-
 OMPL_CLASS_FORWARD(AucbStarPlanner);
 
 /**
  * @brief A-UCB* (paper Sec. 3.3): exact A* over the feasible grid with the acquisition-aware edge cost.
  *
- * An ompl::base::Planner: use it through SimpleSetup::setPlanner or directly. It needs a SpaceInformation whose
- * space is a GridStateSpace (makeGridSpaceInformation). The cost model is the problem's objective opt_:
+ * An ompl::base::Planner: use it through SimpleSetup::setPlanner, GridPathPlanner or directly. It needs a
+ * SpaceInformation whose space is a GridStateSpace (makeGridSpaceInformation). The cost model is the problem's
+ * objective opt_:
  * - an AcquisitionCostObjective is evaluated through its per-cell cost factors (the same numbers its motionCost
  *   returns) with the octile bound minCostFactor() * octile distance as heuristic (consistent on the grid graph,
  *   and at least the objective's motionCostHeuristic);
@@ -49,8 +38,8 @@ OMPL_CLASS_FORWARD(AucbStarPlanner);
  * "inf" = no cut) and connectivity "4:4:8". With a finite budget_steps, solve() adds the path cut at that many
  * grid steps as an approximate solution when the goal lies beyond the budget.
  *
- * The search buffers are allocated once per graph and reused by every solve()/planCells() call (generation
- * counters); clear() forgets the last search, freeMemory() (also in the destructor) releases everything.
+ * The search buffers are allocated once per graph and reused by every solve() (generation counters), also across
+ * problem definitions; clear() and freeMemory() (also in the destructor) release them.
  */
 class AucbStarPlanner : public ompl::base::Planner
 {
@@ -59,26 +48,12 @@ public:
   ~AucbStarPlanner() override;
 
   void setup() override;
+  /** @brief Also marks the planner for a new setup(), which takes the new problem's objective. */
+  void setProblemDefinition(const ompl::base::ProblemDefinitionPtr& pdef) override;
   using ompl::base::Planner::solve;  // keep solve(double seconds) visible next to the override
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   void clear() override;
   void getPlannerData(ompl::base::PlannerData& data) const override;
-
-  /**
-   * @brief Direct fast API for the BO loop: optimal A-UCB* path between two F cells, no OMPL states.
-   *
-   * Uses the planner's lambda_len, lambda_info and connectivity (budget_steps is NOT applied here; see
-   * cutPath()). Degenerate requests are handled, never thrown: start == goal gives path {start} with kTargetIsStart
-   * (callers wanting a re-target use the strategies), goal outside F (-1 or out of range) is snapped to the F cell
-   * nearest to goal_cell when given, else to the argmax, and an unreachable goal (4-connectivity only) plans to
-   * the best-acquisition reachable cell.
-   * @param[in] start F index of the start
-   * @param[in] goal F index of the goal, or -1
-   * @param[in] acquisition one value per F index, raw or normalised
-   * @param[in] goal_cell cell used to snap an invalid goal (optional)
-   * @throw std::invalid_argument on a size mismatch, non-finite acquisition or invalid lambdas
-   */
-  CellPlan planCells(int start, int goal, const FeasibleVector& acquisition, const world::Cell* goal_cell = nullptr);
 
   /** @brief Acquisition used by setup() to build the default objective (one value per F index). */
   void setAcquisition(const FeasibleVector& acquisition);
@@ -109,7 +84,7 @@ private:
   FeasibleVector acquisition_;         // for the default objective
   ompl::base::OptimizationObjectivePtr opt_;            // the objective in use (set by setup())
   ompl::base::OptimizationObjectivePtr own_objective_;  // the objective setup() built from acquisition_
-  FeasibleVector factor_;              // per-cell cost factors of planCells (reused buffer)
+  FeasibleVector factor_;              // per-cell cost factors of the objective (reused buffer)
   std::vector<ompl::base::State*> cell_states_;  // generic-objective path: one state per F cell
   mutable std::vector<ompl::base::State*> exported_states_;  // owned states handed to PlannerData
   double lambda_len_ = 1.0;

@@ -24,6 +24,10 @@ struct StrategyParams
   double lambda_len = 1.0;      //!< A-UCB* travel weight [1/m]; must exceed lambda_info
   double lambda_info = 0.5;     //!< A-UCB* information weight [1/m]; >= 0
   int connectivity = 8;         //!< A-UCB* moves: 8 (no corner cutting) or 4
+  /** @brief OMPL planner of aucb / aucb_inf (geometricPlannerNames()): AUCBStar = A-UCB* (paper), or a sampling
+   *         planner such as RRTstar on the same objective, for comparison ["AUCBStar"] */
+  std::string planner = "AUCBStar";
+  double planner_time_limit_s = 1.0;  //!< time limit of a sampling planner per plan [s] (AUCBStar: none) [1]
 };
 
 /** @brief Optional per-call overrides of StrategyParams. */
@@ -47,7 +51,7 @@ struct StrategyResult
   world::Cell agent_cell;                //!< new agent cell
   int target = -1;                       //!< F index planned to (aucb); -1 for rm/ris
   double length_m = 0.0;                 //!< walked length [m]
-  double plan_cost = 0.0;                //!< A-UCB* objective cost of the uncut plan (aucb only)
+  double plan_cost = 0.0;                //!< objective cost of the planner's uncut solution (aucb only)
 };
 
 /**

@@ -67,7 +67,7 @@ private:
   bool toMapFrame(const RssReading& msg, double& x, double& y, std::string& why) const;
   /** @brief Queue an accepted reading (and log it when log = true). */
   void queue(const world::Reading& reading, bool log);
-  /** @brief update() + plan() of the localizer; returns false when nothing was queued. */
+  /** @brief update() + acquire() of the localizer; returns false when nothing was queued. */
   bool ingest();
   /** @brief ingest(), log the update mark, publish everything. */
   void updateAndPublish();
@@ -115,7 +115,7 @@ private:
   ros::Time pending_since_;
   ros::Time newest_stamp_;              // newest reading stamp of the pending batch
   double best_rss_ = -std::numeric_limits<double>::infinity();
-  localization::StepResult last_step_;
+  localization::AcquireResult last_acquire_;
   AcquisitionCallback acquisition_callback_;
   MapperStatus status_;
 

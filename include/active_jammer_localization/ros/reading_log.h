@@ -17,7 +17,7 @@ struct LogEvent
   enum class Type
   {
     kReading,  //!< "R,time_s,x,y,rss_dbm,variance" (map frame, metres, dBm, dB^2; variance nan = nominal)
-    kUpdate,   //!< "U": the queued readings were ingested (JammerLocalizer::update() + plan())
+    kUpdate,   //!< "U": the queued readings were ingested (JammerLocalizer::update() + acquire())
     kReset     //!< "X": the model was reset; earlier events no longer count
   };
   Type type = Type::kReading;
