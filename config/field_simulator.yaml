@@ -1,27 +1,28 @@
 # field_simulator: publishes noisy jammer RSS readings (active_jammer_localization/RssReading) on `rss` at the
 # robot pose from tf2 (map_frame -> base_frame): y = max(f(x), floor) + N(0, noise_variance).
-# All keys are private (~). Defaults are in the comments.
+# Every private (~) key with its range and default (src/ros/parameter_table.cpp; test_parameter_table checks this file
+# against it). Commented keys: required (the launch file sets it) or optional (leave the key out for its meaning).
 
-# Scenario directory (containing scenario.yaml) or the YAML file itself. Required; the launch file sets it.
+# Scenario directory (containing scenario.yaml) or the YAML file itself; the launch files set it. Required.
 # scenario: /path/to/scenario
-
-# Frame of the pose lookup and of the readings. Default "": the scenario's frame_id (usually "map").
-map_frame: ""
-# Robot frame whose origin is the receiver position. Default "base_link".
-base_frame: base_link
-# Readings per second [Hz]. Default 1.0.
-rate: 1.0
-# Seed of the noise generator; same seed and poses, same readings. Default 1.
+# Seed of the node's random choices (gp_mapper: GP restarts and Thompson sampling; aucb_planner: rm/ris; simulators:
+# noise and cells); same seed and inputs, same outputs. Range: >= 0. Default 1.
 seed: 1
-# Noise variance [dB^2]; negative = the scenario's measurement.noise_variance (2.5 by default). Default -1.
-noise_variance: -1.0
-# Which field: "auto" (field.csv when the scenario has one, else the built-in model), "file", "builtin".
-# Default "auto".
+# Frame of the pose lookup and of the readings; absent = the scenario's frame_id (usually map).
+# map_frame: map
+# Robot frame whose origin is the receiver position. Default base_link.
+base_frame: base_link
+# Readings per second [Hz]. Range: > 0.0. Default 1.0.
+rate: 1.0
+# Simulated noise variance (0 = noise-free); absent = the scenario's measurement.noise_variance [dB^2]. Range: >= 0.0.
+# noise_variance: 2.5
+# auto (field.csv when the scenario has one, else the built-in model), file or builtin. Range: one of: auto, file,
+# builtin. Default auto.
 field_source: auto
-# Built-in model (log-distance path loss + loss per building crossed, OctoMap ray casting):
-# path-loss exponent gamma (2 = free space). Default 2.0.
+# Built-in model (log-distance + loss per building crossed): path-loss exponent gamma (2 = free space). Range: > 0.0.
+# Default 2.0.
 builtin_path_loss_exponent: 2.0
-# Loss per obstacle (run of occupied voxels) on the jammer -> receiver segment [dB]. Default 20.0.
+# Built-in model: loss per obstacle on the ray [dB]. Range: >= 0.0. Default 20.0.
 builtin_wall_loss_db: 20.0
-# Obstacles beyond this count add no further loss. Default 3.
+# Built-in model: obstacles beyond this count add no loss. Range: >= 0. Default 3.
 builtin_max_walls: 3

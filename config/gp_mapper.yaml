@@ -1,57 +1,103 @@
 # gp_mapper: the GP node. Subscribes `readings` (active_jammer_localization/RssReading), keeps the GP surrogate of the
 # received jammer power (localization::JammerLocalizer) and publishes ~mean, ~stddev, ~acquisition (OccupancyGrid
 # 0..100, dBm scale on ~<layer>_scale), ~acquisition_raw (FloatGrid, full precision), ~estimate (SME),
-# ~estimate_boe, ~estimate_theta, ~estimates, ~markers and ~status. All keys are private (~); defaults in comments.
+# ~estimate_boe, ~estimate_theta, ~estimates, ~markers and ~status.
+# Every private (~) key with its meaning, unit, range and default (src/ros/parameter_table.cpp; test_parameter_table
+# checks this file against it). Commented keys: required (the launch file sets it), optional (absent has a meaning of
+# its own; YAML ~ cannot be sent to the parameter server, so leave the key out), or a profile key (the value of
+# `profile` unless set; uncomment to override). Unknown keys are warned about at start-up.
 
-# Scenario directory (containing scenario.yaml) or the YAML file itself. Required; the launch file sets it.
+# Scenario directory (containing scenario.yaml) or the YAML file itself; the launch files set it. Required.
 # scenario: /path/to/scenario
-
-# Map frame of every output; readings in another frame are transformed into it with tf2. Default "": the
-# scenario's frame_id (usually "map").
-frame_id: ""
-# How long to wait for a reading's transform [s]. Default 0.2.
-tf_timeout: 0.2
-# Robot frame: its pose (frame_id -> robot_frame, latest tf2) tells the model where the robot is, for the local
-# exploitation step (target next to the peak only when the peak is within one iteration's budget). Without a
-# transform the model keeps its last agent cell. Default "base_link".
+# Map frame of every output; absent = the scenario's frame_id (usually map).
+# frame_id: map
+# Robot frame, looked up in the map frame with tf2 (gp_mapper: where the robot is for the local exploitation step;
+# aucb_planner: the plan's start). Default base_link.
 robot_frame: base_link
-# Update the model (and publish) after this many new accepted readings. Default 1 (lowest latency). The paper
-# measures b_n = 2 readings per iteration; a robot reading at 1-10 Hz may prefer 5-20.
+# How long to wait for a tf2 transform (gp_mapper: a reading's frame at its stamp; aucb_planner: the robot pose) [s].
+# Range: >= 0.0. Default 0.2.
+tf_timeout: 0.2
+# A cell is an obstacle when its building height exceeds this; the same value for every node [m]. Range: >= 0.0.
+# Default 0.5.
+obstacle_min_height: 0.5
+# Seed of the node's random choices (gp_mapper: GP restarts and Thompson sampling; aucb_planner: rm/ris; simulators:
+# noise and cells); same seed and inputs, same outputs. Range: >= 0. Default 1.
+seed: 1
+# delta: a plan is cut after this many grid steps (aucb_planner: the path; gp_mapper: the reach of the local
+# exploitation step); .inf = no cut [steps]. Range: >= 1.0 or .inf. Default 50.0.
+budget_steps: 50.0
+# Update the model (and publish) after this many new accepted readings. Range: >= 1. Default 1.
 min_batch: 1
-# Readings needed before the first update (the GP needs a few points). Default 3.
+# Readings needed before the first update. Range: >= 1. Default 3.
 min_readings: 3
-# A partial batch is ingested after waiting this long [s]. Default 2.0.
+# A partial batch is ingested after waiting this long [s]. Range: > 0.0. Default 2.0.
 max_wait: 2.0
 # Append every accepted reading (and update/reset marks) to the reading log. Default true.
 log_readings: true
-# Reading log path. Default "": $ROS_HOME/active_jammer_localization/<node>_readings.csv (ROS_HOME = ~/.ros).
-reading_log: ""
-# Replay this reading log or ~save file at start (its events after the last reset). Default "": start empty.
-# With the reading log's own path the node continues where it stopped.
-resume_from: ""
-# Default file of ~save and ~load. Default "": <reading_log>.save.
-save_path: ""
-# Height of the display grids [m] (above the obstacle map in rviz). Default 0.05.
+# Reading log path; absent = $ROS_HOME/active_jammer_localization/<node>_readings.csv (ROS_HOME = ~/.ros).
+# reading_log: /data/site1_readings.csv
+# Replay this reading log or ~save file at start (its events after the last reset); absent = start empty. With the
+# reading log's own path the node continues where it stopped.
+# resume_from: /data/site1.save
+# Default file of ~save and ~load; absent = <reading_log>.save.
+# save_path: /data/site1.save
+# Height of the display grids (above the obstacle map in rviz) [m]. Default 0.05.
 display_z: 0.05
-# Marker sizes [m]. Defaults 1.2 and 3.0.
+# Sphere diameter of a reading marker [m]. Range: > 0.0. Default 1.2.
 marker_reading_size: 1.2
+# Sphere diameter of an estimate marker [m]. Range: > 0.0. Default 3.0.
 marker_estimate_size: 3.0
-# A cell is an obstacle when its building height exceeds this [m]. Default 0.5 (must match map_publisher).
-obstacle_min_height: 0.5
-
-# --- The localizer (localization::LocalizerParams). `profile` sets them all; any key below overrides it. ---
-# "best" (zero mean, floor noise, warm refits, exploitation and local exploitation steps) or "paper" (the paper's
-# exact loop).
+# Localizer profile: best (ours) or paper (the paper's loop); the profile keys below default to it. Range: one of:
+# best, paper. Default best.
 profile: best
-# GP acquisition: ucb | ei | pi | thompson. Default ucb.
+# Measurement noise variance sigma^2 of the model; absent = the scenario's measurement.noise_variance [dB^2]. Range: >
+# 0.0.
+# noise_variance: 2.5
+# Acquisition function. Range: one of: ucb, ei, pi, thompson. Default ucb.
 acquisition: ucb
-# UCB exploration weight kappa [-]. Default 2 (paper).
+# UCB exploration weight kappa (paper: 2). Range: >= 0.0. Default 2.0.
 kappa: 2.0
-# Random seed of the GP restarts and Thompson sampling. Same seed + same readings = same maps. Default 1.
-seed: 1
-# Other keys (profile values unless set): mean (zero|constant|log_distance), noise_variance [dB^2, <= 0 = the
-# scenario's], floor_noise, floor_band_db, floor_noise_factor, restarts, warm_restarts, refit_every, refit_growth,
-# refit_cold, max_fit_iterations, exploit, exploit_radius [m], region_beta, local_every (0 = off),
-# local_radius [m], local_patience (0 = never give up), stop_window, stop_radius [m],
-# stop_region [m], readings_per_iteration, budget_steps, lambda_len, lambda_info, connectivity (the last five only
-# shape the exploitation target; aucb_planner plans).
+# GP prior mean. Range: one of: zero, constant, log_distance. Default: the profile's (best: zero).
+# mean: zero
+# Readings within floor_band_db of the scenario's receiver floor get floor_noise_factor x noise. Default: the
+# profile's (best: true).
+# floor_noise: true
+# Band above the floor of floor_noise [dB]. Range: >= 0.0. Default: the profile's (best: 3.2).
+# floor_band_db: 3.2
+# Noise factor of floor readings. Range: >= 1.0. Default: the profile's (best: 10.0).
+# floor_noise_factor: 10.0
+# Random restarts of a cold hyperparameter fit. Range: >= 0. Default: the profile's (best: 3).
+# restarts: 3
+# Random restarts of a warm refit. Range: >= 0. Default: the profile's (best: 1).
+# warm_restarts: 1
+# Re-optimise the hyperparameters at least every k-th update. Range: >= 1. Default: the profile's (best: 10).
+# refit_every: 10
+# Also refit when the data grew by this fraction since the last refit (0 = off). Range: >= 0.0. Default: the profile's
+# (best: 0.2).
+# refit_growth: 0.2
+# Refits start from the initial hyperparameters (true) or the last optimum. Default: the profile's (best: false).
+# refit_cold: false
+# L-BFGS-B iterations per start of a cold fit. Range: >= 1. Default: the profile's (best: 100).
+# max_fit_iterations: 100
+# L-BFGS-B iterations per start of a warm refit. Range: >= 1. Default: the profile's (best: 50).
+# warm_max_fit_iterations: 50
+# Exploitation step: target the small credible region's best cell. Default: the profile's (best: true).
+# exploit: true
+# Radius of the exploitation disc around the SME estimate [m]. Range: >= 0.0. Default: the profile's (best: 12.0).
+# exploit_radius: 12.0
+# Credible region: mu + beta sigma >= max(mu - beta sigma). Range: >= 0.0. Default: the profile's (best: 2.0).
+# region_beta: 2.0
+# Local exploitation step every k-th plan (0 = off). Range: >= 0. Default: the profile's (best: 1).
+# local_every: 1
+# Radius of the local exploitation step around the SME estimate [m]. Range: >= 0.0. Default: the profile's (best:
+# 12.0).
+# local_radius: 12.0
+# Give a peak up after this many local steps without a new best reading (0 = never). Range: >= 0. Default: the
+# profile's (best: 0).
+# local_patience: 0
+# Stop rule: SME within stop_radius for this many updates. Range: >= 1. Default: the profile's (best: 10).
+# stop_window: 10
+# Stop rule: SME radius [m]. Range: >= 0.0. Default: the profile's (best: 4.0).
+# stop_radius: 4.0
+# Stop rule: largest credible region radius [m]. Range: >= 0.0. Default: the profile's (best: 6.0).
+# stop_region: 6.0

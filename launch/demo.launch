@@ -12,6 +12,7 @@
   <arg name="min_batch" default="2" doc="readings per model update"/>
   <arg name="profile" default="best"/>
   <arg name="strategy" default="aucb"/>
+  <arg name="planner" default="AUCBStar" doc="OMPL planner: AUCBStar (paper), RRTstar, PRMstar, LazyPRMstar, BITstar, ..."/>
   <arg name="seed" default="1"/>
   <arg name="initial_readings" default="35" doc="D0: crowdsourced readings at start (0 = none)"/>
   <arg name="headless" default="false" doc="true: no rviz"/>
@@ -23,6 +24,7 @@
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="profile" value="$(arg profile)"/>
     <arg name="strategy" value="$(arg strategy)"/>
+    <arg name="planner" value="$(arg planner)"/>
     <arg name="min_batch" value="$(arg min_batch)"/>
     <arg name="reading_log" value="$(arg reading_log)"/>
     <arg name="single_process" value="$(arg single_process)"/>

@@ -11,24 +11,31 @@
   <arg name="map_frame" default="" doc="map frame; empty = the scenario's frame_id"/>
   <arg name="robot_frame" default="base_link" doc="robot frame for the planner's start pose"/>
   <arg name="profile" default="best" doc="localizer profile: best | paper"/>
-  <arg name="strategy" default="aucb" doc="planner: aucb | aucb_inf | rm | ris"/>
+  <arg name="strategy" default="aucb" doc="sampling strategy: aucb | aucb_inf | rm | ris"/>
+  <arg name="planner" default="AUCBStar"
+       doc="OMPL planner of aucb/aucb_inf on the A-UCB* objective: AUCBStar (paper), RRTstar, PRMstar, LazyPRMstar, BITstar, ..."/>
+  <arg name="planner_time_limit" default="1.0" doc="time a sampling planner gets per plan [s]"/>
   <arg name="replan" default="arrival" doc="arrival | every_map"/>
   <arg name="min_batch" default="1" doc="readings per model update"/>
-  <arg name="reading_log" default="" doc="append-only reading log; empty = ~/.ros/active_jammer_localization/"/>
+  <arg name="reading_log" default="" doc="append-only reading log; empty = ~/.ros/active_jammer_localization/&lt;node&gt;_readings.csv"/>
   <arg name="resume_from" default="" doc="reading log or save file to resume from; empty = start empty"/>
   <arg name="single_process" default="false" doc="both nodes in one process (slow robot computers)"/>
   <arg name="output" default="screen"/>
+  <!-- Empty arguments leave the optional keys out (absent = their documented default), never set them to "". -->
+  <arg name="has_map_frame" value="$(eval arg('map_frame') != '')"/>
+  <arg name="has_reading_log" value="$(eval arg('reading_log') != '')"/>
+  <arg name="has_resume_from" value="$(eval arg('resume_from') != '')"/>
 
   <group unless="$(arg single_process)">
     <node pkg="active_jammer_localization" type="gp_mapper" name="gp_mapper" output="$(arg output)"
           clear_params="true" required="true">
       <rosparam command="load" file="$(find active_jammer_localization)/config/gp_mapper.yaml"/>
       <param name="scenario" value="$(arg scenario)"/>
-      <param name="frame_id" value="$(arg map_frame)"/>
+      <param if="$(arg has_map_frame)" name="frame_id" value="$(arg map_frame)"/>
       <param name="profile" value="$(arg profile)"/>
       <param name="min_batch" value="$(arg min_batch)"/>
-      <param name="reading_log" value="$(arg reading_log)"/>
-      <param name="resume_from" value="$(arg resume_from)"/>
+      <param if="$(arg has_reading_log)" name="reading_log" value="$(arg reading_log)"/>
+      <param if="$(arg has_resume_from)" name="resume_from" value="$(arg resume_from)"/>
       <remap from="readings" to="$(arg readings_topic)"/>
     </node>
 
@@ -36,9 +43,11 @@
           clear_params="true" required="true">
       <rosparam command="load" file="$(find active_jammer_localization)/config/aucb_planner.yaml"/>
       <param name="scenario" value="$(arg scenario)"/>
-      <param name="frame_id" value="$(arg map_frame)"/>
+      <param if="$(arg has_map_frame)" name="frame_id" value="$(arg map_frame)"/>
       <param name="robot_frame" value="$(arg robot_frame)"/>
       <param name="strategy" value="$(arg strategy)"/>
+      <param name="planner" value="$(arg planner)"/>
+      <param name="planner_time_limit" value="$(arg planner_time_limit)"/>
       <param name="replan" value="$(arg replan)"/>
       <remap from="acquisition" to="gp_mapper/acquisition_raw"/>
     </node>
@@ -49,15 +58,17 @@
     <rosparam command="load" ns="gp_mapper" file="$(find active_jammer_localization)/config/gp_mapper.yaml"/>
     <rosparam command="load" ns="aucb_planner" file="$(find active_jammer_localization)/config/aucb_planner.yaml"/>
     <param name="gp_mapper/scenario" value="$(arg scenario)"/>
-    <param name="gp_mapper/frame_id" value="$(arg map_frame)"/>
+    <param if="$(arg has_map_frame)" name="gp_mapper/frame_id" value="$(arg map_frame)"/>
     <param name="gp_mapper/profile" value="$(arg profile)"/>
     <param name="gp_mapper/min_batch" value="$(arg min_batch)"/>
-    <param name="gp_mapper/reading_log" value="$(arg reading_log)"/>
-    <param name="gp_mapper/resume_from" value="$(arg resume_from)"/>
+    <param if="$(arg has_reading_log)" name="gp_mapper/reading_log" value="$(arg reading_log)"/>
+    <param if="$(arg has_resume_from)" name="gp_mapper/resume_from" value="$(arg resume_from)"/>
     <param name="aucb_planner/scenario" value="$(arg scenario)"/>
-    <param name="aucb_planner/frame_id" value="$(arg map_frame)"/>
+    <param if="$(arg has_map_frame)" name="aucb_planner/frame_id" value="$(arg map_frame)"/>
     <param name="aucb_planner/robot_frame" value="$(arg robot_frame)"/>
     <param name="aucb_planner/strategy" value="$(arg strategy)"/>
+    <param name="aucb_planner/planner" value="$(arg planner)"/>
+    <param name="aucb_planner/planner_time_limit" value="$(arg planner_time_limit)"/>
     <param name="aucb_planner/replan" value="$(arg replan)"/>
     <remap from="readings" to="$(arg readings_topic)"/>
   </node>

@@ -994,7 +994,7 @@ void runEvaluation(const EvalOptions& options, std::ostream& log)
       world::WorldParams wp;
       wp.build_octree = false;
       ctx->world = world::WorldModel::load(dir, wp);
-      ctx->truth = std::make_unique<TruthField>(ctx->world, options.params.noise_variance_db2);
+      ctx->truth = std::make_unique<TruthField>(ctx->world, options.params.noise_variance_db2.value_or(0.0));
     }
     catch (const std::exception& e)
     {

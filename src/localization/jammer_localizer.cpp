@@ -68,8 +68,7 @@ JammerLocalizer::JammerLocalizer(const world::WorldModel& world, const Localizer
   const world::FeasibleSet& F = world_.feasibleSet();
   if (F.empty())
     throw std::invalid_argument("JammerLocalizer: the feasible set is empty");
-  nominal_noise_ =
-      params_.noise_variance_db2 > 0.0 ? params_.noise_variance_db2 : world.scenario().measurement.noise_variance;
+  nominal_noise_ = params_.noise_variance_db2.value_or(world.scenario().measurement.noise_variance);
   gp_ = makeRegressor();
   initial_hyperparameters_ = gp_.hyperparameters();
   strategy_ = planning::makeSamplingStrategy(params_.strategy, strategyParamsOf(params_));

@@ -41,8 +41,7 @@ LocalizerParams paperProfile()
 LocalizerParams bestProfile()
 {
   LocalizerParams p;
-  // Zero mean, not the physics mean: on both bundled cities the log-distance theta lands 60-80 m from the jammer
-  // (median) and 3 of 20 munich trials locked onto a secondary peak with it (docs/RESULTS.md, ablation).
+  // Zero mean, not the physics mean (docs/RESULTS.md, ablation, has the measurements behind this choice).
   p.mean = MeanKind::Zero;
   p.floor_noise = true;
   p.refit_every = 10;
@@ -51,8 +50,7 @@ LocalizerParams bestProfile()
   p.warm_restarts = 1;
   p.warm_max_fit_iterations = 50;
   p.exploit = true;
-  // Local exploitation: chosen on held-out Sionna scenarios (florence, san_francisco, other munich/etoile areas),
-  // not on the bundled evaluation ones: -23 % area under the median BOE curve, no more failed trials.
+  // Local exploitation at every plan (docs/RESULTS.md says on which scenarios it was chosen and what it changed).
   p.local_every = 1;
   return p;
 }
@@ -80,7 +78,8 @@ void validate(const LocalizerParams& p)
   require(p.initial_readings >= 0, "initial_readings must be >= 0");
   require(p.readings_per_iteration >= 1, "readings_per_iteration (b_n) must be >= 1");
   require(p.iterations >= 0, "iterations must be >= 0");
-  require(std::isfinite(p.noise_variance_db2), "noise_variance_db2 must be finite");
+  require(!p.noise_variance_db2 || (std::isfinite(*p.noise_variance_db2) && *p.noise_variance_db2 > 0.0),
+          "noise_variance_db2 must be finite and > 0 (absent = the scenario's measurement.noise_variance)");
   require(std::isfinite(p.kappa) && p.kappa >= 0.0, "kappa must be finite and >= 0");
   require(!std::isnan(p.budget_steps) && p.budget_steps >= 1.0, "budget_steps (delta) must be >= 1 (or inf)");
   require(std::isfinite(p.lambda_len) && std::isfinite(p.lambda_info) && p.lambda_info >= 0.0 &&

@@ -14,6 +14,7 @@
 #include "active_jammer_localization/field/field_map.h"
 #include "active_jammer_localization/field/measurement_simulator.h"
 #include "active_jammer_localization/ros/field_simulator_node.h"
+#include "active_jammer_localization/ros/param_reader.h"
 #include "active_jammer_localization/world/world_model.h"
 
 namespace ajl = active_jammer_localization;
@@ -22,19 +23,14 @@ int main(int argc, char** argv)
 {
   ros::init(argc, argv, "crowd_simulator");
   ros::NodeHandle nh, pnh("~");
-  std::string scenario;
-  int count = 35, seed = 1;
-  double wait_s = 60.0;
-  if (!pnh.getParam("scenario", scenario))
-  {
-    ROS_FATAL("crowd_simulator: ~scenario is required");
-    return 1;
-  }
-  pnh.param("count", count, count);
-  pnh.param("seed", seed, seed);
-  pnh.param("wait", wait_s, wait_s);
+  const ajl::ParamReader params(pnh, ajl::kCrowdSimulator);
   try
   {
+    const std::string scenario = params.get<std::string>("scenario");
+    const int count = params.get<int>("count");
+    const int seed = params.get<int>("seed");
+    const double wait_s = params.get<double>("wait");
+    params.warnUnknownKeys();
     ajl::world::WorldParams wp;
     wp.build_octree = false;
     const auto world = ajl::world::WorldModel::load(scenario, wp);

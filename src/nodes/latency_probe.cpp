@@ -19,6 +19,7 @@
 #include "active_jammer_localization/field/field_map.h"
 #include "active_jammer_localization/field/measurement_simulator.h"
 #include "active_jammer_localization/ros/field_simulator_node.h"
+#include "active_jammer_localization/ros/param_reader.h"
 #include "active_jammer_localization/world/world_model.h"
 
 namespace ajl = active_jammer_localization;
@@ -29,17 +30,23 @@ int main(int argc, char** argv)
   ros::init(argc, argv, "latency_probe");
   ros::NodeHandle nh, pnh("~");
   std::string scenario, waypoints_topic, status_topic;
-  int count = 40, warmup = 35, seed = 1;
-  if (!pnh.getParam("scenario", scenario))
+  int count = 0, warmup = 0, seed = 0;
+  const ajl::ParamReader params(pnh, ajl::kLatencyProbe);
+  try
   {
-    ROS_FATAL("latency_probe: ~scenario is required");
+    scenario = params.get<std::string>("scenario");
+    waypoints_topic = params.get<std::string>("waypoints_topic");
+    status_topic = params.get<std::string>("status_topic");
+    count = params.get<int>("count");
+    warmup = params.get<int>("warmup");
+    seed = params.get<int>("seed");
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL_STREAM("latency_probe: " << e.what());
     return 1;
   }
-  pnh.param<std::string>("waypoints_topic", waypoints_topic, "aucb_planner/waypoints");
-  pnh.param<std::string>("status_topic", status_topic, "gp_mapper/status");
-  pnh.param("count", count, count);
-  pnh.param("warmup", warmup, warmup);
-  pnh.param("seed", seed, seed);
+  params.warnUnknownKeys();
 
   const auto world = ajl::world::WorldModel::load(scenario);
   auto field = std::make_shared<ajl::field::FieldMap>(ajl::field::FieldMap::fromWorld(world));

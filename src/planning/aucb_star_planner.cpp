@@ -344,9 +344,8 @@ ob::PlannerStatus AucbStarPlanner::solve(const ob::PlannerTerminationCondition& 
   if (approximate)
     psol.setApproximate(difference);
   psol.setOptimized(opt_, cost, opt_->isSatisfied(cost));
+  // No log line per solve: the BO loop plans every iteration (search().expanded() and getPlannerData() tell more).
   pdef_->addSolutionPath(psol);
-  OMPL_DEBUG("%s: %zu expansions, %zu path states, cost %g%s", getName().c_str(), res.expansions, cells.size(),
-             cost.value(), approximate ? " (approximate)" : "");
   return {approximate ? ob::PlannerStatus::APPROXIMATE_SOLUTION : ob::PlannerStatus::EXACT_SOLUTION};
 }
 

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "active_jammer_localization/ros/param_reader.h"
+
 namespace active_jammer_localization
 {
 AgentSimulatorNode::AgentSimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
@@ -13,19 +15,24 @@ AgentSimulatorNode::AgentSimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) 
 
 bool AgentSimulatorNode::initialize()
 {
-  pnh_.param<std::string>("frame_id", frame_id_, "map");
-  pnh_.param<std::string>("robot_frame", robot_frame_, "base_link");
-  pnh_.param("speed", speed_, 2.0);
-  pnh_.param("rate", rate_, 20.0);
-  pnh_.param("dwell", dwell_s_, 0.0);
-  pnh_.param("start_x", x_, 0.0);
-  pnh_.param("start_y", y_, 0.0);
-  pnh_.param("start_yaw", yaw_, 0.0);
-  if (!(speed_ > 0.0) || !(rate_ > 0.0) || !(dwell_s_ >= 0.0) || !std::isfinite(x_) || !std::isfinite(y_))
+  const ParamReader r(pnh_, kAgentSimulator);
+  try
   {
-    ROS_FATAL_STREAM(pnh_.getNamespace() << ": speed and rate must be > 0, dwell >= 0, start finite");
+    frame_id_ = r.get<std::string>("frame_id");
+    robot_frame_ = r.get<std::string>("robot_frame");
+    speed_ = r.get<double>("speed");
+    rate_ = r.get<double>("rate");
+    dwell_s_ = r.get<double>("dwell");
+    x_ = r.get<double>("start_x");
+    y_ = r.get<double>("start_y");
+    yaw_ = r.get<double>("start_yaw");
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL_STREAM(pnh_.getNamespace() << ": " << e.what());
     return false;
   }
+  r.warnUnknownKeys();
   pose_pub_ = pnh_.advertise<geometry_msgs::PoseStamped>("pose", 1, true);
   plan_sub_ = nh_.subscribe("plan", 2, &AgentSimulatorNode::planCallback, this);
   waypoints_sub_ = nh_.subscribe("waypoints", 2, &AgentSimulatorNode::waypointsCallback, this);

@@ -4,13 +4,41 @@
 #include <geometry_msgs/PointStamped.h>
 #include <tf2/exceptions.h>
 
+#include <ompl/util/Console.h>
+
 #include <cmath>
 #include <limits>
 
 #include "active_jammer_localization/ros/localizer_conversions.h"
+#include "active_jammer_localization/ros/param_reader.h"
 
 namespace active_jammer_localization
 {
+namespace
+{
+/** OMPL's messages into rosconsole (logger ros.active_jammer_localization.ompl): its per-plan notes as debug. */
+class RosconsoleOmplOutput : public ompl::msg::OutputHandler
+{
+public:
+  void log(const std::string& text, ompl::msg::LogLevel level, const char* /*filename*/, int /*line*/) override
+  {
+    if (level >= ompl::msg::LOG_ERROR)
+      ROS_ERROR_STREAM_NAMED("ompl", "OMPL: " << text);
+    else if (level == ompl::msg::LOG_WARN)
+      ROS_WARN_STREAM_NAMED("ompl", "OMPL: " << text);
+    else
+      ROS_DEBUG_STREAM_NAMED("ompl", "OMPL: " << text);
+  }
+};
+
+void routeOmplToRosconsole()
+{
+  static RosconsoleOmplOutput handler;
+  ompl::msg::useOutputHandler(&handler);
+  ompl::msg::setLogLevel(ompl::msg::LOG_DEBUG);  // rosconsole's level decides what is shown
+}
+}  // namespace
+
 AucbPlannerNode::AucbPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, std::shared_ptr<tf2_ros::Buffer> tf)
   : nh_(nh), pnh_(pnh), tf_(std::move(tf))
 {
@@ -23,39 +51,27 @@ AucbPlannerNode::AucbPlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh, std::s
 
 bool AucbPlannerNode::loadParams()
 {
-  if (!pnh_.getParam("scenario", scenario_))
-  {
-    ROS_FATAL_STREAM(pnh_.getNamespace() << ": parameter ~scenario (scenario directory or scenario.yaml) is required");
-    return false;
-  }
-  pnh_.param<std::string>("frame_id", frame_id_, "");
-  pnh_.param<std::string>("robot_frame", robot_frame_, "base_link");
-  pnh_.param<std::string>("strategy", strategy_name_, "aucb");
-  pnh_.param<std::string>("replan", replan_, "arrival");
-  pnh_.param("readings_per_iteration", strategy_params_.measurements, 2);
-  pnh_.param("budget_steps", strategy_params_.budget_steps, 50.0);
-  pnh_.param("lambda_len", strategy_params_.lambda_len, 1.0);
-  pnh_.param("lambda_info", strategy_params_.lambda_info, 0.5);
-  pnh_.param("connectivity", strategy_params_.connectivity, 8);
-  pnh_.param("seed", seed_, 1);
-  pnh_.param("goal_tolerance", goal_tolerance_m_, 0.0);
-  pnh_.param("replan_timeout", replan_timeout_s_, 60.0);
-  pnh_.param("check_rate", check_rate_hz_, 10.0);
-  pnh_.param("tf_timeout", tf_timeout_s_, 0.1);
-  if (strategy_params_.budget_steps < 0.0)
-    strategy_params_.budget_steps = planning::kInfiniteBudget;
-  if (replan_ != "arrival" && replan_ != "every_map")
-  {
-    ROS_FATAL_STREAM(pnh_.getNamespace() << ": ~replan must be 'arrival' or 'every_map', got '" << replan_ << "'");
-    return false;
-  }
-  if (!(check_rate_hz_ > 0.0) || !(replan_timeout_s_ > 0.0) || seed_ < 0 || !(tf_timeout_s_ >= 0.0))
-  {
-    ROS_FATAL_STREAM(pnh_.getNamespace() << ": check_rate and replan_timeout must be > 0, seed and tf_timeout >= 0");
-    return false;
-  }
+  const ParamReader r(pnh_, kAucbPlanner);
   try
   {
+    scenario_ = r.get<std::string>("scenario");
+    frame_id_ = r.getOptional<std::string>("frame_id").value_or("");
+    robot_frame_ = r.get<std::string>("robot_frame");
+    strategy_name_ = r.get<std::string>("strategy");
+    replan_ = r.get<std::string>("replan");
+    strategy_params_.planner = r.get<std::string>("planner");
+    strategy_params_.planner_time_limit_s = r.get<double>("planner_time_limit");
+    strategy_params_.measurements = r.get<int>("readings_per_iteration");
+    strategy_params_.budget_steps = r.get<double>("budget_steps");
+    strategy_params_.lambda_len = r.get<double>("lambda_len");
+    strategy_params_.lambda_info = r.get<double>("lambda_info");
+    strategy_params_.connectivity = r.get<int>("connectivity");
+    seed_ = r.get<int>("seed");
+    goal_tolerance_m_ = r.getOptional<double>("goal_tolerance");
+    replan_timeout_s_ = r.get<double>("replan_timeout");
+    check_rate_hz_ = r.get<double>("check_rate");
+    tf_timeout_s_ = r.get<double>("tf_timeout");
+    world_params_.obstacle_min_height_m = r.get<double>("obstacle_min_height");
     strategy_ = planning::makeSamplingStrategy(strategy_name_, strategy_params_);
   }
   catch (const std::exception& e)
@@ -63,20 +79,20 @@ bool AucbPlannerNode::loadParams()
     ROS_FATAL_STREAM(pnh_.getNamespace() << ": " << e.what());
     return false;
   }
+  r.warnUnknownKeys();
   rng_.seed(static_cast<std::mt19937::result_type>(seed_));
   return true;
 }
 
 bool AucbPlannerNode::initialize(bool subscribe)
 {
+  routeOmplToRosconsole();
   if (!loadParams())
     return false;
   try
   {
-    world::WorldParams wp;
-    wp.build_octree = false;
-    pnh_.param("obstacle_min_height", wp.obstacle_min_height_m, 0.5);
-    world_ = world::WorldModel::load(scenario_, wp);
+    world_params_.build_octree = false;
+    world_ = world::WorldModel::load(scenario_, world_params_);
   }
   catch (const std::exception& e)
   {
@@ -85,7 +101,7 @@ bool AucbPlannerNode::initialize(bool subscribe)
   }
   if (frame_id_.empty())
     frame_id_ = world_.scenario().frame_id.empty() ? "map" : world_.scenario().frame_id;
-  if (goal_tolerance_m_ <= 0.0)
+  if (!goal_tolerance_m_)
     goal_tolerance_m_ = 0.75 * world_.geometry().resolution;
 
   plan_pub_ = pnh_.advertise<nav_msgs::Path>("plan", 1, true);
@@ -96,7 +112,8 @@ bool AucbPlannerNode::initialize(bool subscribe)
   next_srv_ = pnh_.advertiseService("next_waypoints", &AucbPlannerNode::nextWaypointsService, this);
   reset_srv_ = pnh_.advertiseService("reset", &AucbPlannerNode::resetService, this);
   timer_ = nh_.createTimer(ros::Duration(1.0 / check_rate_hz_), &AucbPlannerNode::timerCallback, this);
-  ROS_INFO_STREAM(pnh_.getNamespace() << ": strategy " << strategy_->name() << ", b_n "
+  ROS_INFO_STREAM(pnh_.getNamespace() << ": strategy " << strategy_->name() << " (planner "
+                                      << strategy_params_.planner << "), b_n "
                                       << strategy_params_.measurements << ", delta " << strategy_params_.budget_steps
                                       << " steps, lambda_len " << strategy_params_.lambda_len << ", lambda_info "
                                       << strategy_params_.lambda_info << ", replan " << replan_ << ", frames "
@@ -149,7 +166,7 @@ void AucbPlannerNode::maybePlan()
     double x = 0.0, y = 0.0;
     std::string why;
     if (robotPosition(x, y, why))
-      go = std::hypot(x - goal_x_, y - goal_y_) <= goal_tolerance_m_;
+      go = std::hypot(x - goal_x_, y - goal_y_) <= *goal_tolerance_m_;
     go = go || (ros::Time::now() - plan_time_).toSec() > replan_timeout_s_;
   }
   std::string why;

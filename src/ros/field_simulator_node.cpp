@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "active_jammer_localization/ros/field_simulator_node.h"
 
+#include "active_jammer_localization/ros/param_reader.h"
+
 #include <geometry_msgs/TransformStamped.h>
 #include <tf2/exceptions.h>
 
@@ -30,30 +32,26 @@ FieldSimulatorNode::FieldSimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) 
 
 bool FieldSimulatorNode::loadParams()
 {
-  if (!pnh_.getParam("scenario", scenario_) || scenario_.empty())
+  const ParamReader r(pnh_, kFieldSimulator);
+  try
   {
-    ROS_FATAL_STREAM("field_simulator: required parameter ~scenario (scenario directory or YAML) is not set");
+    scenario_ = r.get<std::string>("scenario");
+    map_frame_ = r.getOptional<std::string>("map_frame").value_or("");
+    base_frame_ = r.get<std::string>("base_frame");
+    rate_hz_ = r.get<double>("rate");
+    seed_ = r.get<int>("seed");
+    noise_variance_ = r.getOptional<double>("noise_variance");
+    field_source_ = r.get<std::string>("field_source");
+    builtin_.path_loss_exponent = r.get<double>("builtin_path_loss_exponent");
+    builtin_.wall_loss_db = r.get<double>("builtin_wall_loss_db");
+    builtin_.max_walls = r.get<int>("builtin_max_walls");
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL_STREAM(pnh_.getNamespace() << ": " << e.what());
     return false;
   }
-  pnh_.param<std::string>("map_frame", map_frame_, "");
-  pnh_.param<std::string>("base_frame", base_frame_, "base_link");
-  pnh_.param("rate", rate_hz_, 1.0);
-  pnh_.param("seed", seed_, 1);
-  pnh_.param("noise_variance", noise_variance_, -1.0);
-  pnh_.param<std::string>("field_source", field_source_, "auto");
-  pnh_.param("builtin_path_loss_exponent", builtin_.path_loss_exponent, builtin_.path_loss_exponent);
-  pnh_.param("builtin_wall_loss_db", builtin_.wall_loss_db, builtin_.wall_loss_db);
-  pnh_.param("builtin_max_walls", builtin_.max_walls, builtin_.max_walls);
-  if (!(rate_hz_ > 0.0))
-  {
-    ROS_FATAL_STREAM("field_simulator: ~rate must be > 0 (got " << rate_hz_ << ")");
-    return false;
-  }
-  if (field_source_ != "auto" && field_source_ != "file" && field_source_ != "builtin")
-  {
-    ROS_FATAL_STREAM("field_simulator: ~field_source must be auto, file or builtin (got '" << field_source_ << "')");
-    return false;
-  }
+  r.warnUnknownKeys();
   return true;
 }
 
@@ -86,8 +84,8 @@ bool FieldSimulatorNode::initialize()
             std::to_string(p.wall_loss_db) + " dB)";
     }
     field::MeasurementParams mp = field::MeasurementParams::fromScenario(s.measurement);
-    if (noise_variance_ >= 0.0)
-      mp.noise_variance = noise_variance_;
+    if (noise_variance_)
+      mp.noise_variance = *noise_variance_;
     sim_ = std::make_unique<field::MeasurementSimulator>(f, mp, static_cast<std::uint32_t>(seed_));
     receiver_z_ = world_.groundZ() + s.measurement.receiver_height;
   }

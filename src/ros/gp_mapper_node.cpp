@@ -59,45 +59,36 @@ GpMapperNode::GpMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh, std::shared_
 
 bool GpMapperNode::loadParams()
 {
-  if (!pnh_.getParam("scenario", scenario_))
+  const ParamReader r(pnh_, kGpMapper);
+  try
   {
-    ROS_FATAL_STREAM(pnh_.getNamespace() << ": parameter ~scenario (scenario directory or scenario.yaml) is required");
+    scenario_ = r.get<std::string>("scenario");
+    frame_id_ = r.getOptional<std::string>("frame_id").value_or("");
+    robot_frame_ = r.get<std::string>("robot_frame");
+    tf_timeout_s_ = r.get<double>("tf_timeout");
+    min_batch_ = r.get<int>("min_batch");
+    min_readings_ = r.get<int>("min_readings");
+    max_wait_s_ = r.get<double>("max_wait");
+    log_readings_ = r.get<bool>("log_readings");
+    reading_log_path_ = r.getOptional<std::string>("reading_log")
+                            .value_or(defaultLogDir() + "/" + nodeBaseName(pnh_) + "_readings.csv");
+    resume_from_ = r.getOptional<std::string>("resume_from").value_or("");
+    save_path_ = r.getOptional<std::string>("save_path").value_or(reading_log_path_ + ".save");
+    display_z_ = r.get<double>("display_z");
+    marker_params_.reading_size = r.get<double>("marker_reading_size");
+    marker_params_.estimate_size = r.get<double>("marker_estimate_size");
+    world_params_.obstacle_min_height_m = r.get<double>("obstacle_min_height");
+    loadLocalizerParams(r, params_);
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL_STREAM(pnh_.getNamespace() << ": " << e.what());
     return false;
   }
-  pnh_.param<std::string>("frame_id", frame_id_, "");
-  pnh_.param<std::string>("robot_frame", robot_frame_, "base_link");
-  pnh_.param("tf_timeout", tf_timeout_s_, 0.2);
-  pnh_.param("min_batch", min_batch_, 1);
-  pnh_.param("min_readings", min_readings_, 3);
-  pnh_.param("max_wait", max_wait_s_, 2.0);
-  pnh_.param("log_readings", log_readings_, true);
-  pnh_.param<std::string>("reading_log", reading_log_path_, "");
-  pnh_.param<std::string>("resume_from", resume_from_, "");
-  pnh_.param<std::string>("save_path", save_path_, "");
-  pnh_.param("display_z", display_z_, 0.05);
-  pnh_.param("marker_reading_size", marker_params_.reading_size, 1.2);
-  pnh_.param("marker_estimate_size", marker_params_.estimate_size, 3.0);
-  pnh_.param("obstacle_min_height", world_params_.obstacle_min_height_m, 0.5);
+  r.warnUnknownKeys();
   world_params_.build_octree = false;  // the GP needs the grid and heights only
-  if (min_batch_ < 1 || min_readings_ < 1 || !(max_wait_s_ > 0.0) || !(tf_timeout_s_ >= 0.0))
-  {
-    ROS_FATAL_STREAM(pnh_.getNamespace() << ": min_batch and min_readings must be >= 1, max_wait > 0, "
-                                            "tf_timeout >= 0");
-    return false;
-  }
-  std::string error;
-  if (!loadLocalizerParams(pnh_, params_, error))
-  {
-    ROS_FATAL_STREAM(pnh_.getNamespace() << ": invalid localizer parameters: " << error);
-    return false;
-  }
-  // The planner strategy lives in aucb_planner; the mapper always computes the acquisition map over F.
-  if (params_.strategy != "aucb" && params_.strategy != "aucb_inf")
-    params_.strategy = "aucb";
-  if (reading_log_path_.empty())
-    reading_log_path_ = defaultLogDir() + "/" + nodeBaseName(pnh_) + "_readings.csv";
-  if (save_path_.empty())
-    save_path_ = reading_log_path_ + ".save";
+  // gp_mapper computes the acquisition map over F for aucb_planner, which holds the strategy.
+  params_.strategy = "aucb";
   return true;
 }
 

@@ -53,69 +53,39 @@ visualization_msgs::Marker newMarker(const std::string& frame_id, const ros::Tim
   return m;
 }
 
-template <typename T>
-void override(const ros::NodeHandle& pnh, const std::string& key, T& value)
-{
-  T v;
-  if (pnh.getParam(key, v))
-    value = v;
-}
 }  // namespace
 
-bool loadLocalizerParams(const ros::NodeHandle& pnh, localization::LocalizerParams& p, std::string& error)
+void loadLocalizerParams(const ParamReader& r, localization::LocalizerParams& p)
 {
-  try
-  {
-    std::string profile;
-    pnh.param<std::string>("profile", profile, "best");
-    p = localization::profileByName(profile);
-    override(pnh, "initial_readings", p.initial_readings);
-    override(pnh, "readings_per_iteration", p.readings_per_iteration);
-    override(pnh, "noise_variance", p.noise_variance_db2);
-    override(pnh, "acquisition", p.acquisition);
-    override(pnh, "kappa", p.kappa);
-    override(pnh, "strategy", p.strategy);
-    override(pnh, "budget_steps", p.budget_steps);
-    override(pnh, "lambda_len", p.lambda_len);
-    override(pnh, "lambda_info", p.lambda_info);
-    override(pnh, "connectivity", p.connectivity);
-    std::string mean;
-    if (pnh.getParam("mean", mean))
-      p.mean = localization::meanKindFromString(mean);
-    override(pnh, "floor_noise", p.floor_noise);
-    override(pnh, "floor_band_db", p.floor_band_db);
-    override(pnh, "floor_noise_factor", p.floor_noise_factor);
-    override(pnh, "restarts", p.restarts);
-    override(pnh, "warm_restarts", p.warm_restarts);
-    override(pnh, "refit_every", p.refit_every);
-    override(pnh, "refit_growth", p.refit_growth);
-    override(pnh, "refit_cold", p.refit_cold);
-    override(pnh, "max_fit_iterations", p.max_fit_iterations);
-    override(pnh, "exploit", p.exploit);
-    override(pnh, "exploit_radius", p.exploit_radius_m);
-    override(pnh, "region_beta", p.region_beta);
-    override(pnh, "local_every", p.local_every);
-    override(pnh, "local_radius", p.local_radius_m);
-    override(pnh, "local_patience", p.local_patience);
-    override(pnh, "stop_window", p.stop_window);
-    override(pnh, "stop_radius", p.stop_radius_m);
-    override(pnh, "stop_region", p.stop_region_m);
-    int seed = static_cast<int>(p.seed);
-    override(pnh, "seed", seed);
-    if (seed < 0)
-      throw std::invalid_argument("seed must be >= 0");
-    p.seed = static_cast<unsigned int>(seed);
-    double budget = p.budget_steps;
-    if (budget < 0.0)  // YAML has no inf literal every parser accepts: a negative budget means unlimited
-      p.budget_steps = std::numeric_limits<double>::infinity();
-    localization::validate(p);
-  }
-  catch (const std::exception& e)
-  {
-    error = e.what();
-    return false;
-  }
-  return true;
+  p = localization::profileByName(r.get<std::string>("profile"));
+  p.noise_variance_db2 = r.getOptional<double>("noise_variance");
+  p.acquisition = r.get<std::string>("acquisition");
+  p.kappa = r.get<double>("kappa");
+  p.budget_steps = r.get<double>("budget_steps");
+  p.seed = static_cast<unsigned int>(r.get<int>("seed"));
+  std::string mean;
+  if (r.override("mean", mean))
+    p.mean = localization::meanKindFromString(mean);
+  r.override("floor_noise", p.floor_noise);
+  r.override("floor_band_db", p.floor_band_db);
+  r.override("floor_noise_factor", p.floor_noise_factor);
+  r.override("restarts", p.restarts);
+  r.override("warm_restarts", p.warm_restarts);
+  r.override("refit_every", p.refit_every);
+  r.override("refit_growth", p.refit_growth);
+  r.override("refit_cold", p.refit_cold);
+  r.override("max_fit_iterations", p.max_fit_iterations);
+  r.override("warm_max_fit_iterations", p.warm_max_fit_iterations);
+  r.override("exploit", p.exploit);
+  r.override("exploit_radius", p.exploit_radius_m);
+  r.override("region_beta", p.region_beta);
+  r.override("local_every", p.local_every);
+  r.override("local_radius", p.local_radius_m);
+  r.override("local_patience", p.local_patience);
+  r.override("stop_window", p.stop_window);
+  r.override("stop_radius", p.stop_radius_m);
+  r.override("stop_region", p.stop_region_m);
+  localization::validate(p);
 }
 
 nav_msgs::MapMetaData toMapMetaData(const world::WorldModel& world, const ros::Time& stamp, double z)

@@ -5,6 +5,9 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <exception>
+#include <optional>
+
+#include "active_jammer_localization/ros/param_reader.h"
 
 namespace active_jammer_localization
 {
@@ -12,25 +15,24 @@ MapPublisherNode::MapPublisherNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
 
 bool MapPublisherNode::loadParams()
 {
-  if (!pnh_.getParam("scenario", scenario_) || scenario_.empty())
+  const ParamReader r(pnh_, kMapPublisher);
+  try
   {
-    ROS_FATAL_STREAM("map_publisher: required parameter ~scenario (scenario directory or YAML) is not set");
+    scenario_ = r.get<std::string>("scenario");
+    frame_id_ = r.getOptional<std::string>("frame_id").value_or("");
+    publish_buildings_ = r.get<bool>("publish_buildings");
+    world_params_.obstacle_min_height_m = r.get<double>("obstacle_min_height");
+    if (const std::optional<double> v = r.getOptional<double>("octree_resolution"))
+      world_params_.octree_resolution_m = *v;
+    marker_params_.alpha = static_cast<float>(r.get<double>("marker_alpha"));
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL_STREAM(pnh_.getNamespace() << ": " << e.what());
     return false;
   }
-  pnh_.param<std::string>("frame_id", frame_id_, "");
-  pnh_.param("publish_buildings", publish_buildings_, true);
-  pnh_.param("obstacle_min_height", world_params_.obstacle_min_height_m, 0.5);
-  pnh_.param("octree_resolution", world_params_.octree_resolution_m, 0.0);
-  double alpha = 0.9;
-  pnh_.param("marker_alpha", alpha, alpha);
-  marker_params_.alpha = static_cast<float>(alpha);
+  r.warnUnknownKeys();
   world_params_.build_octree = publish_buildings_;
-  if (world_params_.obstacle_min_height_m < 0.0 || world_params_.octree_resolution_m < 0.0 || alpha < 0.0 ||
-      alpha > 1.0)
-  {
-    ROS_FATAL_STREAM("map_publisher: obstacle_min_height and octree_resolution must be >= 0, marker_alpha in [0,1]");
-    return false;
-  }
   return true;
 }
 

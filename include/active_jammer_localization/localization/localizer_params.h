@@ -2,6 +2,7 @@
 #ifndef ACTIVE_JAMMER_LOCALIZATION_LOCALIZATION_LOCALIZER_PARAMS_H
 #define ACTIVE_JAMMER_LOCALIZATION_LOCALIZATION_LOCALIZER_PARAMS_H
 
+#include <optional>
 #include <string>
 
 namespace active_jammer_localization
@@ -33,9 +34,9 @@ struct LocalizerParams
   int initial_readings = 35;      //!< b0: crowdsourced readings in D0, cells uniform from F (distinct) [35]
   int readings_per_iteration = 2; //!< b_n: readings per BO iteration [2]
   int iterations = 80;            //!< N: BO iterations of an evaluation trial [80]
-  /** @brief Measurement noise variance sigma^2 [dB^2]; <= 0 = take the scenario's measurement.noise_variance
+  /** @brief Measurement noise variance sigma^2 [dB^2], > 0; absent = the scenario's measurement.noise_variance
    *         (whose default is the paper's 2.5). */
-  double noise_variance_db2 = 0.0;
+  std::optional<double> noise_variance_db2;
 
   // --- Acquisition ---
   std::string acquisition = "ucb";  //!< "ucb" | "ei" | "pi" | "thompson" [ucb]
@@ -43,7 +44,7 @@ struct LocalizerParams
 
   // --- Planning (A-UCB*, paper Sec. 3.3) ---
   std::string strategy = "aucb";    //!< "aucb" | "aucb_inf" | "rm" | "ris" [aucb]
-  double budget_steps = 50.0;       //!< delta: grid steps per iteration [50]
+  double budget_steps = 50.0;       //!< delta: grid steps per iteration, >= 1 or inf (no cut) [50]
   /** @brief lambda_len, lambda_info: edge cost (lambda_len - lambda_info a~) |x - x'| [1/m]. The paper gives no
    *         values; ours keep every cost positive (lambda_len > lambda_info) with a 2:1 ratio [1.0, 0.5]. */
   double lambda_len = 1.0;
@@ -83,12 +84,11 @@ struct LocalizerParams
    *         within local_radius_m of the SME, if its UCB still exceeds the best reading (improvement possible there)
    *         and the SME lies within one iteration's budget (budget_steps cells) of the agent.
    *         The other plans explore globally. Finishes a found peak without waiting for the global credible region to
-   *         shrink (the jammer field's peak is sharp: a reading 7 m off is ~14 dB below one at 1.4 m). 0 = off [0]. */
+   *         shrink (the jammer field's peak is sharp, docs/LOCALIZATION.md). 0 = off [0]. */
   int local_every = 0;
   double local_radius_m = 12.0;     //!< [m]
   /** @brief Give a peak up after this many consecutive local steps that did not raise the best reading, until the
-   *         best reading rises again (like TuRBO's failure tolerance); 0 = never. 4 (TuRBO's max(4, dim)) was slower
-   *         on the held-out scenarios (docs/RESULTS.md), so off. [0] */
+   *         best reading rises again (like TuRBO's failure tolerance); 0 = never (docs/RESULTS.md compares 4). [0] */
   int local_patience = 0;
 
   // --- Stop rule (reported, the evaluation always runs `iterations`) ---

@@ -44,10 +44,10 @@ private:
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
   tf2_ros::TransformBroadcaster broadcaster_;
-  std::string frame_id_ = "map";
-  std::string robot_frame_ = "base_link";
-  double speed_ = 2.0;
-  double rate_ = 20.0;
+  std::string frame_id_;
+  std::string robot_frame_;
+  double speed_ = 0.0;
+  double rate_ = 0.0;
   double dwell_s_ = 0.0;
   double x_ = 0.0, y_ = 0.0, yaw_ = 0.0;
   std::deque<Goal> route_;

@@ -11,6 +11,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -72,18 +73,19 @@ private:
   std::shared_ptr<tf2_ros::Buffer> tf_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
 
-  // Parameters (config/aucb_planner.yaml).
+  // Parameters (parameter_table.cpp; config/aucb_planner.yaml).
   std::string scenario_;
   std::string frame_id_;
-  std::string robot_frame_ = "base_link";
-  std::string strategy_name_ = "aucb";
-  std::string replan_ = "arrival";
+  std::string robot_frame_;
+  std::string strategy_name_;
+  std::string replan_;
   planning::StrategyParams strategy_params_;
-  int seed_ = 1;
-  double goal_tolerance_m_ = 0.0;
-  double replan_timeout_s_ = 60.0;
-  double check_rate_hz_ = 10.0;
-  double tf_timeout_s_ = 0.1;
+  int seed_ = 0;
+  std::optional<double> goal_tolerance_m_;  // absent: 0.75 grid cells
+  double replan_timeout_s_ = 0.0;
+  double check_rate_hz_ = 0.0;
+  double tf_timeout_s_ = 0.0;
+  world::WorldParams world_params_;
 
   world::WorldModel world_;
   planning::SamplingStrategyPtr strategy_;

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "active_jammer_localization/RssReading.h"
@@ -55,12 +56,12 @@ private:
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
 
   std::string scenario_;
-  std::string map_frame_;
-  std::string base_frame_ = "base_link";
-  std::string field_source_ = "auto";
-  double rate_hz_ = 1.0;
-  double noise_variance_ = -1.0;  // < 0: the scenario's value
-  int seed_ = 1;
+  std::string map_frame_;                // empty until initialize(): then the scenario's frame when not set
+  std::string base_frame_;
+  std::string field_source_;
+  double rate_hz_ = 0.0;
+  std::optional<double> noise_variance_;  // absent: the scenario's value
+  int seed_ = 0;
   field::PropagationParams builtin_;
 
   world::WorldModel world_;

@@ -89,19 +89,19 @@ private:
   std::shared_ptr<tf2_ros::Buffer> tf_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
 
-  // Parameters (config/gp_mapper.yaml).
+  // Parameters (parameter_table.cpp; config/gp_mapper.yaml).
   std::string scenario_;
   std::string frame_id_;
   std::string robot_frame_;             // robot pose for the local exploitation step (tf2, optional)
-  double tf_timeout_s_ = 0.2;
-  int min_batch_ = 1;
-  int min_readings_ = 3;
-  double max_wait_s_ = 2.0;
-  bool log_readings_ = true;
+  double tf_timeout_s_ = 0.0;
+  int min_batch_ = 0;
+  int min_readings_ = 0;
+  double max_wait_s_ = 0.0;
+  bool log_readings_ = false;
   std::string reading_log_path_;
-  std::string resume_from_;
+  std::string resume_from_;             // empty: start empty
   std::string save_path_;
-  double display_z_ = 0.05;
+  double display_z_ = 0.0;
   EstimateMarkerParams marker_params_;
   localization::LocalizerParams params_;
   world::WorldParams world_params_;

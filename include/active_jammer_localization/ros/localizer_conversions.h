@@ -19,21 +19,20 @@
 
 #include "active_jammer_localization/localization/jammer_localizer.h"
 #include "active_jammer_localization/localization/localizer_params.h"
+#include "active_jammer_localization/ros/param_reader.h"
 #include "active_jammer_localization/world/reading.h"
 #include "active_jammer_localization/world/world_model.h"
 
 namespace active_jammer_localization
 {
 /**
- * @brief Fill LocalizerParams from a private handle: `profile` (best|paper) first, then every key given overrides
- *        the profile's value (initial_readings, readings_per_iteration, noise_variance, acquisition, kappa, strategy,
- *        budget_steps, lambda_len, lambda_info, connectivity, mean, floor_noise, floor_band_db, floor_noise_factor,
- *        restarts, warm_restarts, refit_every, refit_growth, refit_cold, max_fit_iterations, exploit,
- *        exploit_radius, region_beta, stop_window, stop_radius, stop_region, seed).
- * @param[out] error why it failed (unknown profile/mean, or validate()'s message)
- * @return false on invalid values
+ * @brief Fill LocalizerParams from gp_mapper's private parameters (parameter_table.h): `profile` (best|paper) first,
+ *        then the plain keys (noise_variance, acquisition, kappa, budget_steps, seed), then every profile key that is
+ *        set (mean, floor_noise, ..., stop_region) overrides the profile's value. gp_mapper does not plan, so the
+ *        planner's keys (strategy, lambdas, connectivity, readings_per_iteration) are not among them.
+ * @throw std::invalid_argument naming the parameter (or validate()'s message)
  */
-bool loadLocalizerParams(const ros::NodeHandle& pnh, localization::LocalizerParams& params, std::string& error);
+void loadLocalizerParams(const ParamReader& reader, localization::LocalizerParams& params);
 
 /** @brief Grid metadata of the world (width nx, height ny, resolution, origin = lower-left corner at height z). */
 nav_msgs::MapMetaData toMapMetaData(const world::WorldModel& world, const ros::Time& stamp, double z = 0.0);

@@ -41,7 +41,7 @@ private:
 
   std::string scenario_;
   std::string frame_id_;
-  bool publish_buildings_ = true;
+  bool publish_buildings_ = false;
   world::WorldParams world_params_;
   BuildingMarkerParams marker_params_;
   world::WorldModel world_;
