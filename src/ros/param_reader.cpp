@@ -195,8 +195,8 @@ std::size_t ParamReader::warnUnknownKeys() const
     return 0;
   const auto unknown = unknownParamKeys(names, pnh_.getNamespace(), node_);
   for (const auto& u : unknown)
-    ROS_WARN_STREAM(pnh_.getNamespace() << ": parameter ~" << u.first << " is not a " << nodeName(node_)
-                                        << " parameter and is ignored"
+    ROS_WARN_STREAM(pnh_.getNamespace() << ": parameter ~" << u.first << " is not read by " << nodeName(node_)
+                                        << " and is ignored"
                                         << (u.second.empty() ? std::string() : " (did you mean ~" + u.second + "?)"));
   return unknown.size();
 }
