@@ -207,6 +207,19 @@ TEST(JammerLocalizerParams, ProfilesAndValidation)
   bad.readings_per_iteration = 0;
   EXPECT_THROW(validate(bad), std::invalid_argument);
   EXPECT_THROW(meanKindFromString("quadratic"), std::invalid_argument);
+  // The noise variance is a value or absent (the scenario's), never a sentinel.
+  EXPECT_FALSE(paper.noise_variance_db2.has_value());
+  bad = paper;
+  bad.noise_variance_db2 = 0.0;
+  EXPECT_THROW(validate(bad), std::invalid_argument);
+  bad.noise_variance_db2 = -1.0;
+  EXPECT_THROW(validate(bad), std::invalid_argument);
+  bad.noise_variance_db2 = 2.5;
+  EXPECT_NO_THROW(validate(bad));
+  bad.budget_steps = std::numeric_limits<double>::infinity();
+  EXPECT_NO_THROW(validate(bad));
+  bad.budget_steps = -1.0;
+  EXPECT_THROW(validate(bad), std::invalid_argument);
 }
 
 TEST(JammerLocalizer, LocalExploitationTargetsAnUnmeasuredCellNearThePeak)
@@ -276,4 +289,48 @@ TEST(JammerLocalizer, LocalExploitationGivesUpAfterPatienceWithoutANewBest)
   EXPECT_TRUE(local[1]);
   EXPECT_FALSE(local[2]);
   EXPECT_FALSE(local[3]);
+}
+
+TEST(JammerLocalizer, AcquireIsPlanWithoutThePath)
+{
+  // Two localizers with the same readings: acquire() gives plan()'s acquisition map and exploitation / local target,
+  // plans nothing and leaves the agent where it is; plan() still moves it.
+  const world::WorldModel& w = tinyWorld();
+  const world::FeasibleSet& F = w.feasibleSet();
+  const int peak = static_cast<int>(F.size()) / 3;
+  for (int local_every : {0, 1})
+  {
+    LocalizerParams p = bestProfile();
+    p.exploit = false;
+    p.local_every = local_every;
+    JammerLocalizer a(w, p, F.cell(peak));
+    JammerLocalizer b(w, p, F.cell(peak));
+    addBump(a, w, peak, 30);
+    addBump(b, w, peak, 30);
+    ASSERT_TRUE(a.update());
+    ASSERT_TRUE(b.update());
+    const world::Cell agent = a.agentCell();
+    const AcquireResult acq = a.acquire();
+    const StepResult step = b.plan();
+    EXPECT_EQ(a.agentCell(), agent);
+    EXPECT_NE(b.agentCell(), agent);
+    ASSERT_EQ(a.acquisitionMap().size(), static_cast<Eigen::Index>(F.size()));
+    EXPECT_EQ(a.acquisitionMap(), b.acquisitionMap());
+    EXPECT_EQ(acq.local, step.local);
+    EXPECT_EQ(acq.exploit, step.exploit);
+    EXPECT_EQ(acq.target.has_value(), local_every == 1);
+    if (acq.target)
+    {
+      EXPECT_EQ(*acq.target, step.target);
+    }
+  }
+  // rm and ris need no acquisition: empty result, no map.
+  LocalizerParams p = bestProfile();
+  p.strategy = "ris";
+  JammerLocalizer ris(w, p, F.cell(0));
+  addBump(ris, w, peak, 30);
+  ris.update();
+  const AcquireResult none = ris.acquire();
+  EXPECT_FALSE(none.target.has_value());
+  EXPECT_EQ(ris.acquisitionMap().size(), 0);
 }

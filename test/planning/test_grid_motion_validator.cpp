@@ -64,44 +64,38 @@ TEST(GridMotionValidator, LongMotionThroughWallIsRejectedWithLastValidState)
   EXPECT_TRUE(si->checkMotion(a.get(), b.get()));
 }
 
+namespace
+{
+/** checkMotion from (u1, v1) to (u2, v2) [cells of 1 m] on an open 5 x 3 grid with one building. */
+bool validWith(const world::Cell& blocked, double u1, double v1, double u2, double v2)
+{
+  auto g = ajl_test::makeOpenGrid(5, 3, 1.0);
+  g.obstacle[g.geometry.linear(blocked)] = 1;
+  g.feasible = world::FeasibleSet(g.geometry, g.obstacle);
+  const auto si = makeGridSpaceInformation(g.feasible);
+  ob::ScopedState<> a(si->getStateSpace()), b(si->getStateSpace());
+  a[0] = u1;
+  a[1] = v1;
+  b[0] = u2;
+  b[1] = v2;
+  return si->checkMotion(a.get(), b.get());
+}
+}  // namespace
+
 TEST(GridMotionValidator, SlantedMotionMayNotTouchAnObstacleCell)
 {
-  // From (0.5, 0.2) to (3.5, 1.6) [cells] the segment touches (0,0), (1,0), (2,0), (2,1), (3,1).
-  struct Case
-  {
-    world::Cell blocked;
-    bool valid;
-  };
-  for (const Case c : {Case{{1, 1}, true}, Case{{3, 0}, true}, Case{{2, 0}, false}, Case{{2, 1}, false}})
-  {
-    auto g = ajl_test::makeOpenGrid(5, 3, 1.0);
-    g.obstacle[g.geometry.linear(c.blocked)] = 1;
-    g.feasible = world::FeasibleSet(g.geometry, g.obstacle);
-    const auto si = makeGridSpaceInformation(g.feasible);
-    ob::ScopedState<> a(si->getStateSpace()), b(si->getStateSpace());
-    a[0] = 0.5;
-    a[1] = 0.2;
-    b[0] = 3.5;
-    b[1] = 1.6;
-    EXPECT_EQ(si->checkMotion(a.get(), b.get()), c.valid) << "blocked " << c.blocked.i << ", " << c.blocked.j;
-  }
+  // From (0.5, 0.2) to (3.5, 1.6) the segment touches (0,0), (1,0), (2,0), (2,1), (3,1).
+  EXPECT_TRUE(validWith({1, 1}, 0.5, 0.2, 3.5, 1.6));
+  EXPECT_TRUE(validWith({3, 0}, 0.5, 0.2, 3.5, 1.6));
+  EXPECT_FALSE(validWith({2, 0}, 0.5, 0.2, 3.5, 1.6));
+  EXPECT_FALSE(validWith({2, 1}, 0.5, 0.2, 3.5, 1.6));
 }
 
 TEST(GridMotionValidator, ThroughACornerNeedsBothSideCells)
 {
   // From (0.5, 0.5) to (3.5, 1.5) the segment passes exactly through the corner (2, 1): the step (1,0) -> (2,1) is
   // diagonal and cuts the corner of (2,0) or (1,1) when either is a building.
-  for (const world::Cell blocked : {world::Cell{2, 0}, world::Cell{1, 1}, world::Cell{4, 2}})
-  {
-    auto g = ajl_test::makeOpenGrid(5, 3, 1.0);
-    g.obstacle[g.geometry.linear(blocked)] = 1;
-    g.feasible = world::FeasibleSet(g.geometry, g.obstacle);
-    const auto si = makeGridSpaceInformation(g.feasible);
-    ob::ScopedState<> a(si->getStateSpace()), b(si->getStateSpace());
-    a[0] = 0.5;
-    a[1] = 0.5;
-    b[0] = 3.5;
-    b[1] = 1.5;
-    EXPECT_EQ(si->checkMotion(a.get(), b.get()), blocked == (world::Cell{4, 2})) << blocked.i << ", " << blocked.j;
-  }
+  EXPECT_FALSE(validWith({2, 0}, 0.5, 0.5, 3.5, 1.5));
+  EXPECT_FALSE(validWith({1, 1}, 0.5, 0.5, 3.5, 1.5));
+  EXPECT_TRUE(validWith({4, 2}, 0.5, 0.5, 3.5, 1.5));
 }

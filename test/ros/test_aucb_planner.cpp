@@ -19,23 +19,12 @@
 
 #include "active_jammer_localization/world/feasible_set.h"
 #include "active_jammer_localization/world/world_model.h"
+#include "ros_test_support.h"
 
 namespace ajl = active_jammer_localization;
 
 namespace
 {
-bool waitUntil(const std::function<bool()>& done, double timeout_s)
-{
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
-  while (ros::ok() && ros::WallTime::now() < end)
-  {
-    if (done())
-      return true;
-    ros::WallDuration(0.02).sleep();
-  }
-  return done();
-}
-
 /** The acquisition map of the test: a bump on the F cell farthest from the robot, as gp_mapper publishes it. */
 ajl::FloatGrid bumpAt(const ajl::world::WorldModel& world, const ajl::world::Cell& peak)
 {
@@ -95,14 +84,7 @@ TEST(AucbPlanner, SamplingPlannerPublishesAValidCellPlan)
   ASSERT_GT(best, 51.0) << "the test needs a target beyond the default budget of 50 steps";
 
   tf2_ros::StaticTransformBroadcaster tf_static;
-  geometry_msgs::TransformStamped t;
-  t.header.stamp = ros::Time::now();
-  t.header.frame_id = "map";
-  t.child_frame_id = "base_link";
-  t.transform.translation.x = rx;
-  t.transform.translation.y = ry;
-  t.transform.rotation.w = 1.0;
-  tf_static.sendTransform(t);
+  tf_static.sendTransform(ajl_ros_test::planarTransform("base_link", rx, ry));
 
   std::mutex mutex;
   nav_msgs::PathConstPtr plan, waypoints;
@@ -116,9 +98,9 @@ TEST(AucbPlanner, SamplingPlannerPublishesAValidCellPlan)
         waypoints = m;
       });
   ros::Publisher pub = nh.advertise<ajl::FloatGrid>("acquisition", 1, true);
-  ASSERT_TRUE(waitUntil([&] { return pub.getNumSubscribers() > 0; }, 30.0)) << "aucb_planner did not subscribe";
+  ASSERT_TRUE(ajl_ros_test::waitUntil([&] { return pub.getNumSubscribers() > 0; }, 30.0)) << "aucb_planner did not subscribe";
   pub.publish(bumpAt(world, far));
-  ASSERT_TRUE(waitUntil(
+  ASSERT_TRUE(ajl_ros_test::waitUntil(
       [&] {
         std::lock_guard<std::mutex> lock(mutex);
         return plan && waypoints;

@@ -14,6 +14,7 @@
 #include "active_jammer_localization/RssReading.h"
 #include "active_jammer_localization/field/field_map.h"
 #include "active_jammer_localization/world/world_model.h"
+#include "ros_test_support.h"
 
 namespace
 {
@@ -28,14 +29,7 @@ void onReading(const active_jammer_localization::RssReading::ConstPtr& msg)
 
 void broadcastPose(tf2_ros::StaticTransformBroadcaster& tf, double x, double y)
 {
-  geometry_msgs::TransformStamped t;
-  t.header.stamp = ros::Time::now();
-  t.header.frame_id = "map";
-  t.child_frame_id = "base_link";
-  t.transform.translation.x = x;
-  t.transform.translation.y = y;
-  t.transform.rotation.w = 1.0;
-  tf.sendTransform(t);
+  tf.sendTransform(ajl_ros_test::planarTransform("base_link", x, y));
 }
 
 std::size_t count()

@@ -30,6 +30,7 @@
 #include "active_jammer_localization/field/field_map.h"
 #include "active_jammer_localization/field/measurement_simulator.h"
 #include "active_jammer_localization/world/world_model.h"
+#include "ros_test_support.h"
 
 namespace ajl = active_jammer_localization;
 
@@ -67,17 +68,7 @@ private:
   ros::Subscriber sub_;
 };
 
-bool waitUntil(const std::function<bool()>& done, double timeout_s)
-{
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
-  while (ros::ok() && ros::WallTime::now() < end)
-  {
-    if (done())
-      return true;
-    ros::WallDuration(0.02).sleep();
-  }
-  return done();
-}
+using ajl_ros_test::waitUntil;
 
 ajl::RssReading reading(double x, double y, double rss, const std::string& frame = "map", double variance = 2.5)
 {
@@ -125,18 +116,8 @@ struct Fixture
 
   void broadcastStaticFrames()
   {
-    auto make = [](const std::string& child, double x, double y, double yaw) {
-      geometry_msgs::TransformStamped t;
-      t.header.stamp = ros::Time::now();
-      t.header.frame_id = "map";
-      t.child_frame_id = child;
-      t.transform.translation.x = x;
-      t.transform.translation.y = y;
-      t.transform.rotation.z = std::sin(0.5 * yaw);
-      t.transform.rotation.w = std::cos(0.5 * yaw);
-      return t;
-    };
-    tf_static.sendTransform({make("base_link", 35.0, 1.0, 0.0), make("test_sensor", 10.0, 0.0, M_PI / 2)});
+    tf_static.sendTransform({ajl_ros_test::planarTransform("base_link", 35.0, 1.0),
+                             ajl_ros_test::planarTransform("test_sensor", 10.0, 0.0, M_PI / 2)});
   }
 
   void publishD0()

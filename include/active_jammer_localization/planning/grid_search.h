@@ -25,7 +25,7 @@ struct SearchOutcome
 };
 
 /**
- * @brief The one A* core of the planning module (AucbStarPlanner::solve and planCells share it).
+ * @brief The one A* core of the planning module (AucbStarPlanner::solve runs it).
  *
  * Best-first search with a binary heap of F indices (lazy deletion), closed-set semantics (the
  * heuristic must be consistent) and ties on f broken towards larger g. All per-vertex data lives in
