@@ -24,14 +24,16 @@ namespace active_jammer_localization
 {
 /**
  * @brief The planner node: a thin ROS wrapper around a planning::SamplingStrategy (A-UCB* "aucb", "aucb_inf", or the
- *        baselines "rm", "ris").
+ *        baselines "rm", "ris"); A-UCB* plans through ompl::base::Planner::solve() with the `~planner` (AUCBStar, or
+ *        an OMPL sampling planner on the same objective for comparison).
  *
  * Subscribes `acquisition` (FloatGrid from gp_mapper's `~acquisition_raw`, full precision) and reads the robot pose
  * with tf2 (`frame_id` -> `robot_frame`). With `replan: arrival` (default) it plans from the robot's cell when a map
  * newer than the last plan is there and the robot reached the end of the last plan (or `replan_timeout` passed);
  * with `replan: every_map` on every new map. Publishes `~plan` and `~waypoints` (nav_msgs/Path, latched, same
  * stamp) and `~target` (PointStamped). Services `~next_waypoints` (NextWaypoints) and `~reset` (Trigger).
- * Parameters: config/aucb_planner.yaml.
+ * Parameters: the parameter table (parameter_table.h), listed in config/aucb_planner.yaml; OMPL's messages go to
+ * rosconsole.
  */
 class AucbPlannerNode
 {
