@@ -247,6 +247,21 @@ if(CATKIN_ENABLE_TESTING)
     add_dependencies(test_cli ${AJL_TOOL_TARGETS})  # test/cli/test_tools.cpp runs every tool
   endif()
 
+  # test/ros/test_<class>.cpp without a .test file: gtests of the ROS layer that need no master, in one binary.
+  file(GLOB _ros_cpp CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/test_*.cpp)
+  set(_ros_unit_tests "")
+  foreach(f ${_ros_cpp})
+    get_filename_component(name ${f} NAME_WE)
+    if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/${name}.test)
+      list(APPEND _ros_unit_tests ${f})
+    endif()
+  endforeach()
+  if(_ros_unit_tests AND TARGET ${PROJECT_NAME}_ros)
+    catkin_add_gtest(test_ros ${_ros_unit_tests} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_main.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    target_link_libraries(test_ros ${PROJECT_NAME}_ros)
+    target_compile_definitions(test_ros PRIVATE ${AJL_TEST_DEFS})
+  endif()
+
   file(GLOB _rostests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/*.test)
   foreach(t ${_rostests})
     get_filename_component(name ${t} NAME_WE)

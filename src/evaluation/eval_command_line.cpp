@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -50,6 +51,11 @@ template <typename T>
 std::string valueText(const T& v)
 {
   return cli::valueText(v);
+}
+template <typename T>
+std::string valueText(const std::optional<T>& v)
+{
+  return v ? valueText(*v) : std::string("the scenario's");
 }
 
 /** "<what> (best X, paper Y)": an override's description with its value in both profiles. */
@@ -153,8 +159,12 @@ cli::CommandLine commandLine()
        described("edge cost length weight [1/m] (> lambda-info)", &LP::lambda_len).c_str())
       ("lambda-info", po::value<double>()->value_name("X")->notifier(cli::atLeast("--lambda-info", 0.0)),
        described("edge cost acquisition weight [1/m]", &LP::lambda_info).c_str())
-      ("noise-variance", po::value<double>()->value_name("DB2")->notifier(cli::notNan("--noise-variance")),
-       described("simulated and nominal noise variance [dB^2]; <= 0 = the scenario's", &LP::noise_variance_db2).c_str())
+      ("noise-variance", po::value<double>()->value_name("DB2")->notifier([](const double& v) {
+         if (!(std::isfinite(v) && v > 0.0))
+           throw cli::UsageError("--noise-variance must be finite and > 0 (got " + cli::valueText(v) +
+                                 "); leave it out for the scenario's");
+       }),
+       described("simulated and nominal noise variance [dB^2], > 0; absent = the scenario's", &LP::noise_variance_db2).c_str())
       ("acquisition", po::value<std::string>()->value_name("ucb|ei|pi|thompson")
                           ->notifier(cli::oneOf("--acquisition", {"ucb", "ei", "pi", "thompson"})),
        described("acquisition function", &LP::acquisition).c_str())
@@ -169,6 +179,13 @@ cli::CommandLine commandLine()
 
 template <typename T>
 void override(const po::variables_map& vm, const char* name, T& target)
+{
+  if (vm.count(name))
+    target = vm[name].as<T>();
+}
+
+template <typename T>
+void override(const po::variables_map& vm, const char* name, std::optional<T>& target)
 {
   if (vm.count(name))
     target = vm[name].as<T>();

@@ -10,7 +10,8 @@ namespace active_jammer_localization
 {
 namespace evaluation
 {
-std::unique_ptr<EvalScenario> EvalScenario::load(const std::string& dir, double noise_variance_db2)
+std::unique_ptr<EvalScenario> EvalScenario::load(const std::string& dir,
+                                                   const std::optional<double>& noise_variance_db2)
 {
   auto s = std::make_unique<EvalScenario>();
   world::WorldParams wp;
@@ -22,8 +23,8 @@ std::unique_ptr<EvalScenario> EvalScenario::load(const std::string& dir, double 
     throw world::ScenarioError(s->truth.file() +
                                ": key 'jammer' (or 'jammers'): required for evaluation (the metrics' ground truth)");
   field::MeasurementParams mp = field::MeasurementParams::fromScenario(s->world.scenario().measurement);
-  if (noise_variance_db2 > 0.0)
-    mp.noise_variance = noise_variance_db2;
+  if (noise_variance_db2)
+    mp.noise_variance = *noise_variance_db2;
   // Trials read through their own generator (TrialRunner); the simulator's internal one is never used.
   s->simulator = std::make_unique<field::MeasurementSimulator>(f, mp, 0u);
   s->name = s->world.scenario().name;

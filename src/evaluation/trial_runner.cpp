@@ -85,7 +85,8 @@ std::vector<IterationRow> TrialRunner::run(const TrialTask& task) const
   p.strategy = task.method;
   p.kappa = task.kappa;
   p.iterations = iterations_;
-  p.noise_variance_db2 = sim.params().noise_variance;
+  if (sim.params().noise_variance > 0.0)  // the localizer's nominal noise is the simulator's
+    p.noise_variance_db2 = sim.params().noise_variance;
   p.seed = static_cast<unsigned>(splitmix64(seed + 7) & 0xffffffffu);
   localization::JammerLocalizer loc(scenario_.world, p, start);
 

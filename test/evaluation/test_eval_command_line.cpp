@@ -70,7 +70,8 @@ TEST(EvalCommandLine, ParsesProfilesAndOverrides)
   EXPECT_EQ(best.params.readings_per_iteration, 3);
   EXPECT_DOUBLE_EQ(best.params.lambda_len, 2.0);
   EXPECT_DOUBLE_EQ(best.params.lambda_info, 1.0);
-  EXPECT_DOUBLE_EQ(best.params.noise_variance_db2, 4.0);
+  ASSERT_TRUE(best.params.noise_variance_db2.has_value());
+  EXPECT_DOUBLE_EQ(*best.params.noise_variance_db2, 4.0);
   EXPECT_EQ(best.params.acquisition, "ei");
   EXPECT_EQ(best.params.connectivity, 4);
   EXPECT_EQ(best.params.local_every, 0);
@@ -123,6 +124,7 @@ TEST(EvalCommandLine, RejectionsNameTheFlag)
       {{"--delta", "nan"}, "--delta"},
       {{"--exploit", "maybe"}, "--exploit"},
       {{"--connectivity", "6"}, "--connectivity must be 4 or 8"},
+      {{"--noise-variance", "0"}, "--noise-variance must be finite and > 0"},
       {{"--acquisition", "greedy"}, "--acquisition"},
       {{"--mean", "quadratic"}, "--mean"},
       {{"--shard", "3/2"}, "--shard"},

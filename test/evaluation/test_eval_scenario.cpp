@@ -35,7 +35,7 @@ const char* const kField = "x,y,rss_dbm\n1,1,-60\n3,1,-50\n5,1,nan\n1,3,-70\n3,3
 
 std::string loadError(const std::string& dir)
 {
-  return ajl_test_support::errorOf<world::ScenarioError>([&] { EvalScenario::load(dir, 0.0); });
+  return ajl_test_support::errorOf<world::ScenarioError>([&] { EvalScenario::load(dir, std::nullopt); });
 }
 }  // namespace
 
@@ -44,7 +44,7 @@ TEST(EvalScenario, LoadsMapTruthAndSimulator)
   TempDir d;
   writeOpen(d, "a,b", "field: field.csv\njammer: {position: [3, 1, 2]}\nmeasurement: {noise_variance: 4, floor_dbm: -100}\n",
             kField);
-  const auto s = EvalScenario::load(d.path(), 0.0);
+  const auto s = EvalScenario::load(d.path(), std::nullopt);
   EXPECT_EQ(s->name, "a_b");  // a CSV field: no commas
   EXPECT_EQ(s->world.feasibleSet().size(), 6u);
   ASSERT_EQ(s->truth.jammers().size(), 1u);
@@ -68,6 +68,6 @@ TEST(EvalScenario, NeedsAFieldAndJammerKeys)
   EXPECT_NE(msg.find("'jammer'"), std::string::npos) << msg;
   // jammers: [] is a valid no-jammer scenario: it loads, and every error metric is NaN.
   writeOpen(d, "t", "field: field.csv\njammers: []\n", kField);
-  const auto s = EvalScenario::load(d.path(), 0.0);
+  const auto s = EvalScenario::load(d.path(), std::nullopt);
   EXPECT_TRUE(s->truth.jammers().empty());
 }

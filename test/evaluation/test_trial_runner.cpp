@@ -18,7 +18,7 @@ const std::string kTiny = std::string(AJL_SOURCE_DIR) + "/maps/tiny_canyon";
 
 const EvalScenario& tiny()
 {
-  static const std::unique_ptr<EvalScenario> s = EvalScenario::load(kTiny, 0.0);
+  static const std::unique_ptr<EvalScenario> s = EvalScenario::load(kTiny, std::nullopt);
   return *s;
 }
 

@@ -3,6 +3,7 @@
 #define ACTIVE_JAMMER_LOCALIZATION_EVALUATION_EVAL_SCENARIO_H
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "active_jammer_localization/field/ground_truth.h"
@@ -33,11 +34,12 @@ struct EvalScenario
    * @brief Load a scenario for evaluation. NaN field values in free cells read as the floor (counted in
    *        truth.field()->filledCells()).
    * @param[in] dir scenario directory or scenario.yaml
-   * @param[in] noise_variance_db2 simulated noise sigma^2 [dB^2]; <= 0 = the scenario's measurement.noise_variance
+   * @param[in] noise_variance_db2 simulated noise sigma^2 [dB^2], > 0; absent = the scenario's measurement.noise_variance
    * @throw world::ScenarioError (naming file and key) on a malformed scenario or one without `field` or without
    *        `jammer`/`jammers`
    */
-  static std::unique_ptr<EvalScenario> load(const std::string& dir, double noise_variance_db2);
+  static std::unique_ptr<EvalScenario> load(const std::string& dir,
+                                             const std::optional<double>& noise_variance_db2);
 };
 
 }  // namespace evaluation

@@ -67,7 +67,7 @@ private:
   bool toMapFrame(const RssReading& msg, double& x, double& y, std::string& why) const;
   /** @brief Queue an accepted reading (and log it when log = true). */
   void queue(const world::Reading& reading, bool log);
-  /** @brief update() + plan() of the localizer; returns false when nothing was queued. */
+  /** @brief update() + acquire() of the localizer; returns false when nothing was queued. */
   bool ingest();
   /** @brief ingest(), log the update mark, publish everything. */
   void updateAndPublish();
@@ -89,19 +89,19 @@ private:
   std::shared_ptr<tf2_ros::Buffer> tf_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
 
-  // Parameters (config/gp_mapper.yaml).
+  // Parameters (parameter_table.cpp; config/gp_mapper.yaml).
   std::string scenario_;
   std::string frame_id_;
   std::string robot_frame_;             // robot pose for the local exploitation step (tf2, optional)
-  double tf_timeout_s_ = 0.2;
-  int min_batch_ = 1;
-  int min_readings_ = 3;
-  double max_wait_s_ = 2.0;
-  bool log_readings_ = true;
+  double tf_timeout_s_ = 0.0;
+  int min_batch_ = 0;
+  int min_readings_ = 0;
+  double max_wait_s_ = 0.0;
+  bool log_readings_ = false;
   std::string reading_log_path_;
-  std::string resume_from_;
+  std::string resume_from_;             // empty: start empty
   std::string save_path_;
-  double display_z_ = 0.05;
+  double display_z_ = 0.0;
   EstimateMarkerParams marker_params_;
   localization::LocalizerParams params_;
   world::WorldParams world_params_;
@@ -115,7 +115,7 @@ private:
   ros::Time pending_since_;
   ros::Time newest_stamp_;              // newest reading stamp of the pending batch
   double best_rss_ = -std::numeric_limits<double>::infinity();
-  localization::StepResult last_step_;
+  localization::AcquireResult last_acquire_;
   AcquisitionCallback acquisition_callback_;
   MapperStatus status_;
 
