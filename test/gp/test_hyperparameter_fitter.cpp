@@ -1,5 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// HyperparameterFitter: recovers known hyperparameters, is seed-reproducible, reaches scikit-learn's optimum.
+// HyperparameterFitter: recovers known hyperparameters, is seed-reproducible, reaches scikit-learn's optimum;
+// every test runs once per optimiser compiled into this build (LBFGSpp where found, NLopt always).
+#include <algorithm>
+#include <stdexcept>
+
 #include <gtest/gtest.h>
 
 #include "active_jammer_localization/gp/hyperparameter_fitter.h"
@@ -26,9 +30,23 @@ Eigen::VectorXd drawFromGp(const Kernel& k, const Eigen::MatrixXd& X, double noi
   }
   return (-70.0 + (L * z).array()).matrix();
 }
+
+class HyperparameterFitterTest : public ::testing::TestWithParam<FitBackend>
+{
+protected:
+  FitParams params() const
+  {
+    FitParams fp;
+    fp.backend = GetParam();
+    return fp;
+  }
+};
 }  // namespace
 
-TEST(HyperparameterFitter, RecoversKnownHyperparametersFromGpDrawnData)
+INSTANTIATE_TEST_SUITE_P(Backends, HyperparameterFitterTest, ::testing::ValuesIn(availableFitBackends()),
+                         [](const ::testing::TestParamInfo<FitBackend>& info) { return toString(info.param); });
+
+TEST_P(HyperparameterFitterTest, RecoversKnownHyperparametersFromGpDrawnData)
 {
   std::mt19937 rng(12);
   const Eigen::MatrixXd X = ajl_gp_test::randomRows(300, 3, rng);
@@ -41,7 +59,7 @@ TEST(HyperparameterFitter, RecoversKnownHyperparametersFromGpDrawnData)
 
   GpRegressor model(std::make_unique<SeArdKernel>());
   model.fit(X, y);
-  HyperparameterFitter fitter(FitParams{});
+  HyperparameterFitter fitter(params());
   const FitResult r = fitter.fit(model);
   ASSERT_TRUE(r.optimized);
   const Eigen::VectorXd h = model.hyperparameters();
@@ -54,12 +72,12 @@ TEST(HyperparameterFitter, RecoversKnownHyperparametersFromGpDrawnData)
   EXPECT_NEAR(std::log(model.noiseVarianceDb2()), std::log(0.5), 0.4);
 }
 
-TEST(HyperparameterFitter, SameSeedSameResultAndRestartsNeverHurt)
+TEST_P(HyperparameterFitterTest, SameSeedSameResultAndRestartsNeverHurt)
 {
   std::mt19937 rng(3);
   const Eigen::MatrixXd X = ajl_gp_test::randomRows(60, 3, rng);
   const Eigen::VectorXd y = ajl_gp_test::smoothField(X);
-  FitParams fp;
+  FitParams fp = params();
   fp.seed = 42;
   GpRegressor a, b;
   a.fit(X, y);
@@ -78,7 +96,7 @@ TEST(HyperparameterFitter, SameSeedSameResultAndRestartsNeverHurt)
   EXPECT_EQ(ra.starts, fp.restarts + 1);
 }
 
-TEST(HyperparameterFitter, ReachesScikitLearnOptimum)
+TEST_P(HyperparameterFitterTest, ReachesScikitLearnOptimum)
 {
   const auto ref = ajl_gp_test::SklearnReference::load(std::string(TEST_DATA_DIR) + "/gp/sklearn_reference.txt");
   for (const auto& [name, e] : ref.kernels)
@@ -88,7 +106,7 @@ TEST(HyperparameterFitter, ReachesScikitLearnOptimum)
                                          : KernelPtr(std::make_unique<Matern52Kernel>());
     GpRegressor model(std::move(k));
     model.fit(ref.X, ref.y);
-    FitParams fp;
+    FitParams fp = params();
     fp.restarts = 5;
     HyperparameterFitter fitter(fp);
     const FitResult r = fitter.fit(model);
@@ -100,15 +118,30 @@ TEST(HyperparameterFitter, ReachesScikitLearnOptimum)
   }
 }
 
-TEST(HyperparameterFitter, TooFewPointsSkipsOptimisation)
+TEST_P(HyperparameterFitterTest, TooFewPointsSkipsOptimisation)
 {
   GpRegressor model;
   model.fit(Eigen::MatrixXd::Constant(1, 3, 0.2), Eigen::VectorXd::Constant(1, -60.0));
   const Eigen::VectorXd before = model.hyperparameters();
-  HyperparameterFitter fitter;
+  HyperparameterFitter fitter(params());
   const FitResult r = fitter.fit(model);
   EXPECT_FALSE(r.optimized);
   EXPECT_EQ(model.hyperparameters(), before);
   GpRegressor empty;
   EXPECT_FALSE(fitter.fit(empty).optimized);
+}
+
+TEST(HyperparameterFitter, DefaultBackendIsAvailableAndUnknownOnesAreRefused)
+{
+  const std::vector<FitBackend> available = availableFitBackends();
+  ASSERT_FALSE(available.empty());
+  EXPECT_EQ(available.front(), defaultFitBackend());
+  EXPECT_EQ(FitParams().backend, defaultFitBackend());
+  EXPECT_NE(std::find(available.begin(), available.end(), FitBackend::kNlopt), available.end());
+  if (std::find(available.begin(), available.end(), FitBackend::kLbfgspp) == available.end())
+  {
+    FitParams fp;
+    fp.backend = FitBackend::kLbfgspp;
+    EXPECT_THROW(HyperparameterFitter{fp}, std::invalid_argument);
+  }
 }

@@ -3,6 +3,8 @@
 #define ACTIVE_JAMMER_LOCALIZATION_GP_HYPERPARAMETER_FITTER_H
 
 #include <random>
+#include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -12,14 +14,34 @@ namespace active_jammer_localization
 {
 namespace gp
 {
+/**
+ * @brief Box-constrained quasi-Newton optimiser behind HyperparameterFitter.
+ *
+ * kLbfgspp is LBFGSpp's L-BFGS-B (header-only, no rosdep key: compiled in only where CMake finds it and
+ * AJL_USE_LBFGSPP is on); kNlopt is NLopt's L-BFGS (NLOPT_LD_LBFGS, rosdep key libnlopt-dev), always there.
+ */
+enum class FitBackend
+{
+  kLbfgspp,
+  kNlopt,
+};
+
+/** @brief LBFGSpp when this build has it (the results of docs/RESULTS.md), else NLopt. */
+FitBackend defaultFitBackend();
+/** @brief The backends compiled into this build, the default first. */
+std::vector<FitBackend> availableFitBackends();
+/** @brief "lbfgspp" or "nlopt". */
+std::string toString(FitBackend backend);
+
 /** @brief Settings of the LML maximisation and of the online update policy. Defaults in brackets. */
 struct FitParams
 {
+  FitBackend backend = defaultFitBackend();  //!< optimiser; one this build lacks is refused by the fitter [default]
   int restarts = 3;            //!< random restarts on top of the warm start, for a cold fit [3]
   int warm_restarts = 1;       //!< random restarts of a periodic refit in the loop (SequentialGp) [1]
   unsigned int seed = 1;       //!< seed of the restart generator [1]
-  int max_iterations = 100;    //!< L-BFGS-B iterations per start [100]
-  double gradient_tolerance = 1e-5;  //!< projected-gradient tolerance, relative [1e-5]
+  int max_iterations = 100;    //!< quasi-Newton iterations per start (NLopt: 2x as many evaluations) [100]
+  double gradient_tolerance = 1e-5;  //!< stop when the projected gradient's largest entry is below this [1e-5]
   int refit_every = 5;         //!< SequentialGp: re-optimise every k-th update, incremental in between [5]
   int min_points = 2;          //!< fewer readings: no optimisation (hyperparameters kept) [2]
   /**
@@ -41,14 +63,15 @@ struct FitResult
 };
 
 /**
- * @brief Maximises the LML of a GpRegressor over its hyperparameter box with L-BFGS-B (LBFGSpp),
- *        from the current hyperparameters (warm start) plus `restarts` seeded random starts; the best
- *        optimum is kept and the regressor is left conditioned on it.
+ * @brief Maximises the LML of a GpRegressor over its hyperparameter box with a bounded quasi-Newton method
+ *        (FitParams::backend), from the current hyperparameters (warm start) plus `restarts` seeded random
+ *        starts; the best optimum is kept and the regressor is left conditioned on it.
  */
 class HyperparameterFitter
 {
 public:
-  explicit HyperparameterFitter(const FitParams& params = FitParams()) : params_(params), rng_(params.seed) {}
+  /** @throw std::invalid_argument if params.backend is not compiled into this build. */
+  explicit HyperparameterFitter(const FitParams& params = FitParams());
 
   /** @brief Optimise with `restarts` random starts drawn from rng. */
   FitResult fit(GpRegressor& gp, int restarts, std::mt19937& rng) const;
