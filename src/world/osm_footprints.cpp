@@ -11,9 +11,12 @@
 #include "active_jammer_localization/world/scenario.h"
 
 #ifdef AJL_HAVE_OSMIUM
-// GCC 12 false positive inside libosmium's AreaBuilder (strlen on an empty user name); not our code.
+// GCC 12 false positive inside libosmium's AreaBuilder (strlen on an empty user name); not our code. Clang has no
+// such warning (and would warn about the unknown group).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wstringop-overread"
+#endif
 #include <osmium/area/assembler.hpp>
 #include <osmium/area/multipolygon_manager.hpp>
 #include <osmium/handler.hpp>
@@ -23,7 +26,9 @@
 #include <osmium/relations/relations_manager.hpp>
 #include <osmium/tags/tags_filter.hpp>
 #include <osmium/visitor.hpp>
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 #endif
 
 namespace active_jammer_localization
