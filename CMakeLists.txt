@@ -1,15 +1,33 @@
-cmake_minimum_required(VERSION 3.0.2)
+# 3.12 for file(GLOB CONFIGURE_DEPENDS); Ubuntu 20.04 (ROS Noetic) has 3.16, Debian 12 has 3.25.
+cmake_minimum_required(VERSION 3.12)
 project(active_jammer_localization)
 
-# MRPT 2 requires C++17.
+# MRPT 2 requires C++17; plain ISO C++ (no GNU extensions), so GCC and Clang compile the same language.
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+
 option(AJL_USE_LBFGSPP "Fit GP hyperparameters with LBFGSpp's L-BFGS-B when its headers are found (else NLopt)" ON)
+option(AJL_WERROR "Treat compiler warnings in this package's code as errors" OFF)
+option(AJL_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer; any report fails the tests" OFF)
 
 add_compile_options(-Wall -Wextra)
+if(AJL_SANITIZE)
+  # Before find_package(catkin), so a gtest that catkin builds from source is instrumented too. Every report is
+  # fatal (-fno-sanitize-recover=all); -g1 gives the reports file:line, frame pointers whole stacks. These options
+  # come after the build type's flags: -O1 (fast enough, exact stacks) and assertions on (-UNDEBUG), so Eigen's
+  # index checks catch what ASan cannot see (an index past a block but inside the allocation).
+  set(AJL_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all)
+  add_compile_options(${AJL_SANITIZE_FLAGS} -fno-omit-frame-pointer -g1 -O1 -UNDEBUG)
+  string(REPLACE ";" " " _ajl_sanitize_link "${AJL_SANITIZE_FLAGS}")
+  # The sanitizer runtimes go into our executables, so ROS's uninstrumented libraries and Python need no LD_PRELOAD.
+  foreach(_kind EXE SHARED MODULE)
+    string(APPEND CMAKE_${_kind}_LINKER_FLAGS " ${_ajl_sanitize_link}")
+  endforeach()
+endif()
 
 # catkin's Python scripts need Debian's interpreter, not a pyenv one that may be first on PATH.
 if(NOT PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -31,6 +49,10 @@ endif()
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp tf2 tf2_ros std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs message_generation)
+# After find_package(catkin): a gtest that catkin builds from source (ROS Noetic) keeps its own warnings.
+if(AJL_WERROR)
+  add_compile_options(-Werror)
+endif()
 find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(ompl REQUIRED)
@@ -254,4 +276,27 @@ if(CATKIN_ENABLE_TESTING)
       add_rostest(test/ros/${name}.test DEPENDENCIES ${AJL_NODE_TARGETS} ${AJL_TOOL_TARGETS})
     endif()
   endforeach()
+endif()
+
+# ---------------------------------------------------------------------------------------------------------------------
+# Sanitized test runs: the runtime options of every test (and of the nodes rostest starts, which inherit them), and
+# two fixture tests around the suite: reports are logged to files (a node's report at shutdown would not fail its
+# rostest otherwise) and the last test fails if any file is there. Leak checking stays on for the nodes too: ROS's
+# uninstrumented libraries leak nothing LeakSanitizer sees at a node's normal exit, so no suppression file is needed.
+if(AJL_SANITIZE AND CATKIN_ENABLE_TESTING)
+  set(AJL_SANITIZER_REPORTS ${CMAKE_CURRENT_BINARY_DIR}/sanitizer-reports)
+  set(AJL_SANITIZER_ENV
+      "ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1:log_path=${AJL_SANITIZER_REPORTS}/report"
+      "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:log_path=${AJL_SANITIZER_REPORTS}/report")
+  get_property(_ajl_tests DIRECTORY PROPERTY TESTS)
+  set_tests_properties(${_ajl_tests} PROPERTIES ENVIRONMENT "${AJL_SANITIZER_ENV}"
+                       FIXTURES_REQUIRED ajl_sanitizer_reports)
+  add_test(NAME ajl_sanitizer_reports_clear
+           COMMAND ${CMAKE_COMMAND} -DREPORT_DIR=${AJL_SANITIZER_REPORTS} -DMODE=clear
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/sanitizer_reports.cmake)
+  add_test(NAME ajl_sanitizer_reports_check
+           COMMAND ${CMAKE_COMMAND} -DREPORT_DIR=${AJL_SANITIZER_REPORTS} -DMODE=check
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/sanitizer_reports.cmake)
+  set_tests_properties(ajl_sanitizer_reports_clear PROPERTIES FIXTURES_SETUP ajl_sanitizer_reports)
+  set_tests_properties(ajl_sanitizer_reports_check PROPERTIES FIXTURES_CLEANUP ajl_sanitizer_reports)
 endif()

@@ -1,0 +1,20 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# cmake -DREPORT_DIR=<dir> -DMODE=clear|check -P sanitizer_reports.cmake
+# clear: empty the directory the sanitizers log to (before the suite); check: print every report and fail if any.
+if(MODE STREQUAL "clear")
+  file(REMOVE_RECURSE "${REPORT_DIR}")
+  file(MAKE_DIRECTORY "${REPORT_DIR}")
+elseif(MODE STREQUAL "check")
+  file(GLOB _reports "${REPORT_DIR}/*")
+  if(_reports)
+    foreach(f ${_reports})
+      file(READ "${f}" _text)
+      message("==== ${f}\n${_text}")
+    endforeach()
+    list(LENGTH _reports _n)
+    message(FATAL_ERROR "${_n} sanitizer report(s) in ${REPORT_DIR} (printed above)")
+  endif()
+  message(STATUS "no sanitizer reports in ${REPORT_DIR}")
+else()
+  message(FATAL_ERROR "MODE must be clear or check")
+endif()
