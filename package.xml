@@ -12,6 +12,8 @@
 
   <buildtool_depend>catkin</buildtool_depend>
 
+  <!-- ROS packages: from the ROS distribution (Noetic: ros-noetic-*); Debian 12 packages them itself
+       (scripts/debian-packages.txt), rosdep has no rules for them there. -->
   <depend>roscpp</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
@@ -20,16 +22,34 @@
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>visualization_msgs</depend>
-  <depend>eigen</depend>
-  <depend>octomap</depend>
   <depend>ompl</depend>
-  <depend>mrpt2</depend>
+  <!-- MRPT 2 (maps, img, ros1bridge): no one key has it everywhere. ROS distributions: the mrpt_ros packages;
+       Debian's rosdep (ROS_DISTRO debian or Debian): key mrpt = libmrpt-dev 2.5 (on Ubuntu 20.04 that key is MRPT 1.5). -->
+  <depend condition="$ROS_DISTRO != debian and $ROS_DISTRO != Debian">mrpt_libmaps</depend>
+  <depend condition="$ROS_DISTRO != debian and $ROS_DISTRO != Debian">mrpt_libros_bridge</depend>
+  <depend condition="$ROS_DISTRO == debian or $ROS_DISTRO == Debian">mrpt</depend>
+
+  <!-- System libraries: rosdep keys of rosdep/base.yaml that resolve on Ubuntu 20.04 and Debian 12
+       (README, "On a ROS Noetic robot"). LBFGSpp has no key: optional, NLopt is the fallback. -->
+  <depend>eigen</depend>
+  <depend>liboctomap-dev</depend>
   <depend>yaml-cpp</depend>
   <depend>assimp</depend>
+  <depend>libnlopt-dev</depend>
+  <depend>osmium</depend>
+  <depend>libexpat1-dev</depend>
+  <depend>zlib</depend>
+  <depend>bzip2</depend>
+  <build_depend>libboost-program-options-dev</build_depend>
+  <exec_depend>libboost-program-options</exec_depend>
 
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>rviz</exec_depend>
+  <!-- scripts/*.py (plots, scenario tools) -->
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
