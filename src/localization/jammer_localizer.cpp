@@ -14,7 +14,7 @@
 #include "active_jammer_localization/gp/log_distance_mean.h"
 #include "active_jammer_localization/gp/two_scale_se_kernel.h"
 #include "active_jammer_localization/gp/zero_mean.h"
-#include "active_jammer_localization/localization/metrics.h"
+#include "active_jammer_localization/localization/mean_argmax.h"
 
 namespace active_jammer_localization
 {
@@ -69,8 +69,7 @@ JammerLocalizer::JammerLocalizer(const world::WorldModel& world, const Localizer
   const world::FeasibleSet& F = world_.feasibleSet();
   if (F.empty())
     throw std::invalid_argument("JammerLocalizer: the feasible set is empty");
-  nominal_noise_ =
-      params_.noise_variance_db2 > 0.0 ? params_.noise_variance_db2 : world.scenario().measurement.noise_variance;
+  nominal_noise_ = params_.noise_variance_db2.value_or(world.scenario().measurement.noise_variance);
   strategy_ = planning::makeSamplingStrategy(params_.strategy, strategyParamsOf(params_));
   if (strategy_->needsAcquisition())
     acquisition_ = acquisition::makeAcquisition(params_.acquisition, params_.kappa, params_.seed);
@@ -301,14 +300,13 @@ int JammerLocalizer::localTarget(double best_y) const
   return best;
 }
 
-StepResult JammerLocalizer::plan()
+AcquireResult JammerLocalizer::acquire()
 {
   const Eigen::VectorXd& mean = posteriorMean();
   const Eigen::VectorXd& variance = posteriorVariance();
   const world::FeasibleSet& F = world_.feasibleSet();
-  StepResult out;
-  planning::StrategyRequest request;
-  auto t0 = Clock::now();
+  AcquireResult out;
+  const auto t0 = Clock::now();
   // Patience of the local step: a new best reading (from any step) re-arms it; a local step without one counts.
   const double best_y = best_reading_ >= 0 ? y_all_[best_reading_] : -std::numeric_limits<double>::infinity();
   if (best_y > last_plan_best_y_)
@@ -350,7 +348,7 @@ StepResult JammerLocalizer::plan()
             best = k;
       if (best >= 0)
       {
-        request.target = F.cell(static_cast<std::size_t>(best));
+        out.target = F.cell(static_cast<std::size_t>(best));
         out.exploit = true;
       }
     }
@@ -360,25 +358,37 @@ StepResult JammerLocalizer::plan()
       const int local = localTarget(best_y);
       if (local >= 0)
       {
-        request.target = F.cell(static_cast<std::size_t>(local));
+        out.target = F.cell(static_cast<std::size_t>(local));
         out.local = true;
       }
     }
   }
   last_plan_local_ = out.local;
   times_.acquisition_ms = msSince(t0);
-  t0 = Clock::now();
+  return out;
+}
+
+StepResult JammerLocalizer::plan()
+{
+  const world::FeasibleSet& F = world_.feasibleSet();
+  const AcquireResult a = acquire();
+  planning::StrategyRequest request;
+  request.target = a.target;
+  const auto t0 = Clock::now();
   static const Eigen::VectorXd kEmpty;
   const planning::StrategyResult r =
       strategy_->next(F, agent_, strategy_->needsAcquisition() ? acquisition_map_ : kEmpty, strategy_rng_, request);
   times_.plan_ms = msSince(t0);
   agent_ = r.agent;
+  StepResult out;
   out.status = r.status;
   out.message = r.message;
   out.target = r.target >= 0 ? F.cell(static_cast<std::size_t>(r.target)) : r.agent_cell;
   out.path = r.path_cells;
   out.waypoints = r.waypoint_cells;
   out.length_m = r.length_m;
+  out.exploit = a.exploit;
+  out.local = a.local;
   return out;
 }
 

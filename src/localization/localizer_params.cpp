@@ -78,7 +78,8 @@ void validate(const LocalizerParams& p)
   require(p.initial_readings >= 0, "initial_readings must be >= 0");
   require(p.readings_per_iteration >= 1, "readings_per_iteration (b_n) must be >= 1");
   require(p.iterations >= 0, "iterations must be >= 0");
-  require(std::isfinite(p.noise_variance_db2), "noise_variance_db2 must be finite");
+  require(!p.noise_variance_db2 || (std::isfinite(*p.noise_variance_db2) && *p.noise_variance_db2 > 0.0),
+          "noise_variance_db2 must be finite and > 0 (absent = the scenario's measurement.noise_variance)");
   require(std::isfinite(p.kappa) && p.kappa >= 0.0, "kappa must be finite and >= 0");
   require(!std::isnan(p.budget_steps) && p.budget_steps >= 1.0, "budget_steps (delta) must be >= 1 (or inf)");
   require(std::isfinite(p.lambda_len) && std::isfinite(p.lambda_info) && p.lambda_info >= 0.0 &&

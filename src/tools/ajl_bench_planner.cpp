@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// ajl_bench_planner: A-UCB* (AucbStarPlanner::planCells) against a plain textbook Dijkstra on the same grid graph
+// ajl_bench_planner: A-UCB* (AucbStarPlanner through GridPathPlanner, i.e. solve()) against a plain textbook Dijkstra on the same grid graph
 // and against OMPL's RRT* (same space, same objective, time limit) on a ~500 x 500 cell city with a UCB map.
 // Benchmark, not a test: it prints the measured figures side by side; the last line is the summary
 //   planner_bench: aucb_ms=<median> dijkstra_ms=<median> aucb_vs_dijkstra=<ratio> rrtstar_cost_over_aucb=<ratio>
@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <iostream>
 #include <limits>
 #include <queue>
 #include <random>
@@ -23,11 +24,15 @@
 #include <ompl/util/Console.h>
 
 #include "active_jammer_localization/acquisition/ucb_acquisition.h"
+#include "active_jammer_localization/cli/command_line.h"
 #include "active_jammer_localization/field/field_map.h"
+#include "active_jammer_localization/field/ground_truth.h"
 #include "active_jammer_localization/gp/gp_regressor.h"
 #include "active_jammer_localization/gp/hyperparameter_fitter.h"
 #include "active_jammer_localization/planning/acquisition_cost_objective.h"
-#include "active_jammer_localization/planning/aucb_star_planner.h"
+#include "active_jammer_localization/planning/grid_path_planner.h"
+#include "active_jammer_localization/planning/grid_search.h"
+#include "active_jammer_localization/planning/grid_state_space.h"
 #include "active_jammer_localization/world/world_model.h"
 
 namespace ob = ompl::base;
@@ -37,6 +42,7 @@ namespace planning = active_jammer_localization::planning;
 namespace gp = active_jammer_localization::gp;
 namespace field = active_jammer_localization::field;
 namespace acquisition = active_jammer_localization::acquisition;
+namespace cli = active_jammer_localization::cli;
 
 namespace
 {
@@ -64,14 +70,6 @@ struct BenchMap
   world::FeasibleSet feasible;
   Eigen::VectorXd ucb;  // over F
 };
-
-void usage()
-{
-  std::fprintf(stderr,
-               "usage: ajl_bench_planner [--scenario DIR] [--upsample K] [--target-cells N] [--synthetic-cells N]\n"
-               "                         [--readings N] [--queries N] [--repeats N] [--rrt-queries N] [--rrt-time S]\n"
-               "                         [--lambda-len L] [--lambda-info I] [--seed S]\n");
-}
 
 double median(std::vector<double> v)
 {
@@ -109,7 +107,7 @@ BenchMap scenarioMap(const Options& opt)
   m.feasible = world::FeasibleSet(m.geometry, m.obstacle);
 
   // Readings: cells drawn uniformly from the scenario's F, y = field + N(0, noise_variance).
-  const field::FieldMap f = field::FieldMap::fromWorld(w);
+  const field::FieldMap& f = *field::GroundTruth::load(w).field();
   const world::FeasibleSet& cf = w.feasibleSet();
   std::mt19937 rng(opt.seed);
   std::uniform_int_distribution<int> pick(0, static_cast<int>(cf.size()) - 1);
@@ -214,7 +212,7 @@ BenchMap syntheticMap(const Options& opt)
 /**
  * Plain textbook Dijkstra on the same GridGraph and the same edge costs: std::priority_queue with lazy deletion,
  * per-call distance/parent arrays, no heuristic, stops when the goal is settled. Normalises the map per call, as
- * planCells does.
+ * the planner's objective does.
  */
 double plainDijkstra(const planning::GridGraph& g, const Eigen::VectorXd& acq, double ll, double li, int start,
                      int goal, std::size_t* settled_out)
@@ -299,10 +297,11 @@ int run(const Options& opt)
 
   const auto t_graph = std::chrono::steady_clock::now();
   const auto graph = std::make_shared<const planning::GridGraph>(m.feasible);
-  const ob::SpaceInformationPtr si = planning::makeGridSpaceInformation(graph);
-  auto planner = std::make_shared<planning::AucbStarPlanner>(si);
-  planner->setLambdaLen(opt.lambda_len);
-  planner->setLambdaInfo(opt.lambda_info);
+  planning::GridPlannerParams planner_params;
+  planner_params.lambda_len = opt.lambda_len;
+  planner_params.lambda_info = opt.lambda_info;
+  auto planner = std::make_shared<planning::GridPathPlanner>(graph, planner_params);
+  const ob::SpaceInformationPtr& si = planner->spaceInformation();
   std::printf("graph: %zu directed edges, built in %.1f ms; lambda_len %.3g lambda_info %.3g\n", graph->edgeCount(),
               msSince(t_graph), opt.lambda_len, opt.lambda_info);
 
@@ -320,7 +319,7 @@ int run(const Options& opt)
   }
 
   // Warm-up (first-call allocation of the reused buffers), then the timed queries, interleaved per query.
-  planner->planCells(starts[0], goal, m.ucb);
+  planner->plan(starts[0], goal, m.ucb);
   std::vector<double> t_aucb, t_dijk, t_core, steps, exp_aucb, exp_dijk;
   double worst_rel = 0.0;
   planning::GridSearch core(graph);
@@ -330,12 +329,12 @@ int run(const Options& opt)
     // Each method runs `repeats` times per query and keeps its fastest run: the machine is shared, and the minimum
     // is the least disturbed estimate of a method's own cost. Methods alternate, so drifts hit all of them alike.
     double best_aucb = 1e300, best_dijk = 1e300, best_core = 1e300, ref = 0.0;
-    planning::CellPlan plan;
+    planning::GridPlan plan;
     std::size_t settled = 0;
     for (int r = 0; r < opt.repeats; ++r)
     {
       auto t0 = std::chrono::steady_clock::now();
-      plan = planner->planCells(s, goal, m.ucb);
+      plan = planner->plan(s, goal, m.ucb);
       best_aucb = std::min(best_aucb, msSince(t0));
       t0 = std::chrono::steady_clock::now();
       ref = plainDijkstra(*graph, m.ucb, opt.lambda_len, opt.lambda_info, s, goal, &settled);
@@ -373,7 +372,7 @@ int run(const Options& opt)
   int solved = 0;
   for (int q = 0; q < std::min<int>(opt.rrt_queries, starts.size()); ++q)
   {
-    const planning::CellPlan plan = planner->planCells(starts[q], goal, m.ucb);
+    const planning::GridPlan plan = planner->plan(starts[q], goal, m.ucb);
     const double aucb_cost = toPath(si, plan.path).cost(objective).value();
     og::SimpleSetup ss(si);
     ob::ScopedState<> s(si->getStateSpace()), g(si->getStateSpace());
@@ -412,58 +411,57 @@ int run(const Options& opt)
 
 int main(int argc, char** argv)
 {
+  namespace po = boost::program_options;
   Options opt;
-  try
-  {
-    for (int k = 1; k < argc; ++k)
+  cli::CommandLine cl("ajl_bench_planner [options]",
+                     "A-UCB* against a textbook Dijkstra and OMPL's RRT* on a ~500 x 500 cell city with a UCB map\n"
+                     "(a benchmark, not a test; the last line is the summary).");
+  cl.options().add_options()
+      ("scenario", po::value<std::string>(&opt.scenario)->value_name("DIR"),
+       "obstacles and field of this scenario (default: a seeded synthetic city)")
+      ("upsample", po::value<int>(&opt.upsample)->default_value(opt.upsample)->value_name("K")
+                       ->notifier(cli::atLeast("--upsample", 0)),
+       "split each scenario cell into K x K cells; 0 = about --target-cells a side")
+      ("target-cells", po::value<int>(&opt.target_cells)->default_value(opt.target_cells)->value_name("N")
+                           ->notifier(cli::atLeast("--target-cells", 1)),
+       "cells a side of the upsampled scenario")
+      ("synthetic-cells", po::value<int>(&opt.synthetic_cells)->default_value(opt.synthetic_cells)->value_name("N")
+                              ->notifier(cli::atLeast("--synthetic-cells", 10)),
+       "cells a side of the synthetic city")
+      ("readings", po::value<int>(&opt.readings)->default_value(opt.readings)->value_name("N")
+                       ->notifier(cli::atLeast("--readings", 2)),
+       "noisy field.csv readings of the GP behind the UCB map")
+      ("queries", po::value<int>(&opt.queries)->default_value(opt.queries)->value_name("N")
+                      ->notifier(cli::atLeast("--queries", 1)),
+       "random start cells")
+      ("repeats", po::value<int>(&opt.repeats)->default_value(opt.repeats)->value_name("N")
+                      ->notifier(cli::atLeast("--repeats", 1)),
+       "timed runs per query and method (the fastest counts)")
+      ("rrt-queries", po::value<int>(&opt.rrt_queries)->default_value(opt.rrt_queries)->value_name("N")
+                          ->notifier(cli::atLeast("--rrt-queries", 0)),
+       "queries also planned with RRT*")
+      ("rrt-time", po::value<double>(&opt.rrt_time)->default_value(opt.rrt_time)->value_name("S")
+                       ->notifier(cli::atLeast("--rrt-time", 0.0)),
+       "RRT* time limit per query [s]")
+      ("lambda-len", po::value<double>(&opt.lambda_len)->default_value(opt.lambda_len)->value_name("L")
+                         ->notifier(cli::notNan("--lambda-len")),
+       "edge cost length weight [1/m]")
+      ("lambda-info", po::value<double>(&opt.lambda_info)->default_value(opt.lambda_info)->value_name("I")
+                          ->notifier(cli::notNan("--lambda-info")),
+       "edge cost acquisition weight [1/m]")
+      ("seed", po::value<unsigned>(&opt.seed)->default_value(opt.seed)->value_name("S"), "seed of map and queries");
+  return cli::run("ajl_bench_planner", std::cerr, [&] {
+    po::variables_map vm;
+    if (!cl.parse(cli::arguments(argc, argv), std::cout, vm))
+      return cli::kExitOk;
+    try
     {
-      const std::string a = argv[k];
-      auto value = [&]() -> std::string {
-        if (k + 1 >= argc)
-          throw std::invalid_argument(a + ": missing value");
-        return argv[++k];
-      };
-      if (a == "--scenario")
-        opt.scenario = value();
-      else if (a == "--upsample")
-        opt.upsample = std::stoi(value());
-      else if (a == "--target-cells")
-        opt.target_cells = std::stoi(value());
-      else if (a == "--synthetic-cells")
-        opt.synthetic_cells = std::stoi(value());
-      else if (a == "--readings")
-        opt.readings = std::stoi(value());
-      else if (a == "--queries")
-        opt.queries = std::stoi(value());
-      else if (a == "--repeats")
-        opt.repeats = std::stoi(value());
-      else if (a == "--rrt-queries")
-        opt.rrt_queries = std::stoi(value());
-      else if (a == "--rrt-time")
-        opt.rrt_time = std::stod(value());
-      else if (a == "--lambda-len")
-        opt.lambda_len = std::stod(value());
-      else if (a == "--lambda-info")
-        opt.lambda_info = std::stod(value());
-      else if (a == "--seed")
-        opt.seed = static_cast<unsigned>(std::stoul(value()));
-      else if (a == "-h" || a == "--help")
-      {
-        usage();
-        return 0;
-      }
-      else
-        throw std::invalid_argument("unknown option " + a);
+      planning::validateLambdas(opt.lambda_len, opt.lambda_info);
     }
-    if (opt.queries < 1 || opt.repeats < 1 || opt.readings < 2 || opt.synthetic_cells < 10)
-      throw std::invalid_argument("--queries >= 1, --readings >= 2 and --synthetic-cells >= 10 required");
-    planning::validateLambdas(opt.lambda_len, opt.lambda_info);
+    catch (const std::invalid_argument& e)
+    {
+      throw cli::UsageError(e.what());
+    }
     return run(opt);
-  }
-  catch (const std::exception& e)
-  {
-    std::fprintf(stderr, "ajl_bench_planner: %s\n", e.what());
-    usage();
-    return 1;
-  }
+  });
 }

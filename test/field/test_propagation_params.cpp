@@ -1,6 +1,4 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include <stdexcept>
-
 #include <gtest/gtest.h>
 
 #include "active_jammer_localization/field/propagation_params.h"
@@ -11,14 +9,12 @@ namespace world = active_jammer_localization::world;
 TEST(PropagationParams, FromScenarioTakesTheJammerAndTheReceiverHeight)
 {
   world::Scenario s;
-  s.name = "no_jammer";
-  EXPECT_THROW(field::PropagationParams::fromScenario(s), std::invalid_argument);
-  s.jammer = world::JammerSpec();
-  s.jammer->position = {1.0, 2.0, 3.0};
-  s.jammer->tx_power_dbm = 17.0;
-  s.jammer->frequency_hz = 1227.6e6;
+  field::Jammer j;
+  j.position = {1.0, 2.0, 3.0};
+  j.tx_power_dbm = 17.0;
+  j.frequency_hz = 1227.6e6;
   s.measurement.receiver_height = 1.2;
-  const field::PropagationParams q = field::PropagationParams::fromScenario(s);
+  const field::PropagationParams q = field::PropagationParams::fromScenario(s, j);
   EXPECT_DOUBLE_EQ(q.tx_position[0], 1.0);
   EXPECT_DOUBLE_EQ(q.tx_position[1], 2.0);
   EXPECT_DOUBLE_EQ(q.tx_position[2], 3.0);

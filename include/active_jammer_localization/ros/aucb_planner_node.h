@@ -11,6 +11,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -23,14 +24,16 @@ namespace active_jammer_localization
 {
 /**
  * @brief The planner node: a thin ROS wrapper around a planning::SamplingStrategy (A-UCB* "aucb", "aucb_inf", or the
- *        baselines "rm", "ris").
+ *        baselines "rm", "ris"); A-UCB* plans through ompl::base::Planner::solve() with the `~planner` (AUCBStar, or
+ *        an OMPL sampling planner on the same objective for comparison).
  *
  * Subscribes `acquisition` (FloatGrid from gp_mapper's `~acquisition_raw`, full precision) and reads the robot pose
  * with tf2 (`frame_id` -> `robot_frame`). With `replan: arrival` (default) it plans from the robot's cell when a map
  * newer than the last plan is there and the robot reached the end of the last plan (or `replan_timeout` passed);
  * with `replan: every_map` on every new map. Publishes `~plan` and `~waypoints` (nav_msgs/Path, latched, same
  * stamp) and `~target` (PointStamped). Services `~next_waypoints` (NextWaypoints) and `~reset` (Trigger).
- * Parameters: config/aucb_planner.yaml.
+ * Parameters: the parameter table (parameter_table.h), listed in config/aucb_planner.yaml; OMPL's messages go to
+ * rosconsole.
  */
 class AucbPlannerNode
 {
@@ -72,18 +75,19 @@ private:
   std::shared_ptr<tf2_ros::Buffer> tf_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
 
-  // Parameters (config/aucb_planner.yaml).
+  // Parameters (parameter_table.cpp; config/aucb_planner.yaml).
   std::string scenario_;
   std::string frame_id_;
-  std::string robot_frame_ = "base_link";
-  std::string strategy_name_ = "aucb";
-  std::string replan_ = "arrival";
+  std::string robot_frame_;
+  std::string strategy_name_;
+  std::string replan_;
   planning::StrategyParams strategy_params_;
-  int seed_ = 1;
-  double goal_tolerance_m_ = 0.0;
-  double replan_timeout_s_ = 60.0;
-  double check_rate_hz_ = 10.0;
-  double tf_timeout_s_ = 0.1;
+  int seed_ = 0;
+  std::optional<double> goal_tolerance_m_;  // absent: 0.75 grid cells
+  double replan_timeout_s_ = 0.0;
+  double check_rate_hz_ = 0.0;
+  double tf_timeout_s_ = 0.0;
+  world::WorldParams world_params_;
 
   world::WorldModel world_;
   planning::SamplingStrategyPtr strategy_;

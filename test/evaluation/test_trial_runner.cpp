@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <cmath>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "active_jammer_localization/evaluation/trial_runner.h"
+#include "active_jammer_localization/localization/localizer_params.h"
+
+using namespace active_jammer_localization;
+using namespace active_jammer_localization::evaluation;
+
+namespace
+{
+const std::string kTiny = std::string(AJL_SOURCE_DIR) + "/maps/tiny_canyon";
+
+const EvalScenario& tiny()
+{
+  static const std::unique_ptr<EvalScenario> s = EvalScenario::load(kTiny, std::nullopt);
+  return *s;
+}
+
+TrialTask task(const std::string& method, int trial)
+{
+  TrialTask t;
+  t.method = method;
+  t.label = method;
+  t.trial = trial;
+  return t;
+}
+}  // namespace
+
+TEST(TrialRunner, SeedsDependOnRunSeedAndTrialOnly)
+{
+  EXPECT_EQ(trialSeed(1, 0), trialSeed(1, 0));
+  EXPECT_NE(trialSeed(1, 0), trialSeed(1, 1));
+  EXPECT_NE(trialSeed(1, 0), trialSeed(2, 0));
+  std::mt19937 a = trialStream(trialSeed(1, 0), TrialStream::kNoise);
+  std::mt19937 b = trialStream(trialSeed(1, 0), TrialStream::kNoise);
+  std::mt19937 c = trialStream(trialSeed(1, 0), TrialStream::kD0);
+  const auto x = a();
+  EXPECT_EQ(x, b());
+  EXPECT_NE(x, c());
+}
+
+TEST(TrialRunner, OneRowPerIterationReproducibly)
+{
+  const TrialRunner runner(tiny(), localization::bestProfile(), 5, 6);
+  const std::vector<IterationRow> rows = runner.run(task("aucb", 2));
+  ASSERT_EQ(rows.size(), 7u);
+  for (std::size_t n = 0; n < rows.size(); ++n)
+  {
+    EXPECT_EQ(rows[n].iteration, static_cast<int>(n));
+    EXPECT_EQ(rows[n].trial, 2);
+    EXPECT_EQ(rows[n].scenario, "tiny_canyon");
+    EXPECT_EQ(rows[n].n_samples, 35 + 2 * static_cast<long>(n));
+    EXPECT_TRUE(std::isfinite(rows[n].boe_m));
+    EXPECT_TRUE(std::isfinite(rows[n].sme_m));
+    if (n > 0)
+    {
+      EXPECT_GE(rows[n].path_m, rows[n - 1].path_m);
+    }
+  }
+  EXPECT_DOUBLE_EQ(rows[0].path_m, 0.0);
+  const std::vector<IterationRow> again = runner.run(task("aucb", 2));
+  for (std::size_t n = 0; n < rows.size(); ++n)
+  {
+    EXPECT_EQ(again[n].boe_m, rows[n].boe_m);
+    EXPECT_EQ(again[n].sme_m, rows[n].sme_m);
+    EXPECT_EQ(again[n].path_m, rows[n].path_m);
+  }
+}
+
+TEST(TrialRunner, EveryMethodOfATrialGetsTheSameD0AndNoise)
+{
+  // After D0 nothing depends on the method yet: same cells, same noise draws -> the same best reading (BOE).
+  const TrialRunner runner(tiny(), localization::bestProfile(), 3, 1);
+  const IterationRow aucb = runner.run(task("aucb", 0)).front();
+  const IterationRow ris = runner.run(task("ris", 0)).front();
+  const IterationRow other_trial = runner.run(task("aucb", 1)).front();
+  EXPECT_EQ(aucb.boe_m, ris.boe_m);
+  EXPECT_EQ(aucb.n_samples, ris.n_samples);
+  EXPECT_NE(aucb.boe_m + aucb.sme_m, other_trial.boe_m + other_trial.sme_m);
+}
+
+TEST(TrialRunner, PathSensingReadsAlongTheDrivenPath)
+{
+  // One reading per cell step (8-connected steps are 2 or 2.83 m on tiny_canyon), or one every 1 m: more readings
+  // than waypoints, growing with the distance driven; RIS does not drive and keeps b_n per iteration.
+  Sensing per_cell;
+  per_cell.mode = SensingMode::kPath;
+  Sensing per_metre = per_cell;
+  per_metre.reading_spacing_m = 1.0;
+  const localization::LocalizerParams p = localization::bestProfile();
+  const std::vector<IterationRow> wp = TrialRunner(tiny(), p, 4, 5).run(task("aucb", 1));
+  const std::vector<IterationRow> cell = TrialRunner(tiny(), p, 4, 5, per_cell).run(task("aucb", 1));
+  const std::vector<IterationRow> metre = TrialRunner(tiny(), p, 4, 5, per_metre).run(task("aucb", 1));
+  ASSERT_EQ(cell.size(), 6u);
+  ASSERT_EQ(metre.size(), 6u);
+  EXPECT_EQ(cell[0].n_samples, wp[0].n_samples);  // D0 is the same
+  EXPECT_GT(cell.back().n_samples, wp.back().n_samples);
+  const double res = tiny().world.geometry().resolution;
+  for (std::size_t n = 1; n < metre.size(); ++n)
+  {
+    const double driven = metre[n].path_m - metre[n - 1].path_m;
+    const long read = metre[n].n_samples - metre[n - 1].n_samples;
+    EXPECT_NEAR(static_cast<double>(read), driven, 1.0) << "iteration " << n;  // one per metre, carried over
+    const long steps = cell[n].n_samples - cell[n - 1].n_samples;
+    EXPECT_LE(static_cast<double>(steps), (cell[n].path_m - cell[n - 1].path_m) / res + 1e-9);
+  }
+  const std::vector<IterationRow> ris = TrialRunner(tiny(), p, 4, 3, per_cell).run(task("ris", 1));
+  EXPECT_EQ(ris.back().n_samples, 35 + 2 * 3);
+}
+
+TEST(TrialRunner, Ar1ReceiverNoiseIsSeededAndChangesOnlyTheAgentsReadings)
+{
+  Sensing ar1;
+  ar1.noise.model = field::NoiseModel::kAr1;
+  const localization::LocalizerParams p = localization::bestProfile();
+  const TrialRunner runner(tiny(), p, 6, 4, ar1);
+  const std::vector<IterationRow> a = runner.run(task("aucb", 0)), b = runner.run(task("aucb", 0));
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t n = 0; n < a.size(); ++n)
+  {
+    EXPECT_EQ(a[n].boe_m, b[n].boe_m);
+    EXPECT_EQ(a[n].sme_m, b[n].sme_m);
+  }
+  // The default Sensing is the paper's: waypoints, iid noise.
+  const std::vector<IterationRow> iid = TrialRunner(tiny(), p, 6, 4).run(task("aucb", 0));
+  const std::vector<IterationRow> same = TrialRunner(tiny(), p, 6, 4, Sensing()).run(task("aucb", 0));
+  for (std::size_t n = 0; n < iid.size(); ++n)
+  {
+    EXPECT_EQ(iid[n].boe_m, same[n].boe_m);
+    EXPECT_EQ(iid[n].n_samples, a[n].n_samples);
+  }
+  Sensing bad;
+  bad.noise.rho = 1.0;
+  EXPECT_THROW(TrialRunner(tiny(), p, 6, 4, bad), std::invalid_argument);
+}
