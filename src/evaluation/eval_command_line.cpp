@@ -172,7 +172,53 @@ cli::CommandLine commandLine()
          if (c != 4 && c != 8)
            throw cli::UsageError("--connectivity must be 4 or 8 (got " + std::to_string(c) + ")");
        }),
-       described("grid connectivity of the paths", &LP::connectivity).c_str());
+       described("grid connectivity of the paths", &LP::connectivity).c_str())
+      ("exact-max-readings", po::value<int>()->value_name("N")->notifier(cli::atLeast("--exact-max-readings", 0)),
+       described("model bound: the exact GP up to N readings, then readings merged per cell", &LP::exact_max_readings)
+           .c_str())
+      ("inducing-max", po::value<int>()->value_name("N")->notifier(cli::atLeast("--inducing-max", 1)),
+       described("model bound: at most N centre (inducing) cells of the merged model", &LP::inducing_max).c_str())
+      ("lml-max-cells", po::value<int>()->value_name("N")->notifier(cli::atLeast("--lml-max-cells", 1)),
+       described("refit bound: at most N rows in a refit's LML", &LP::lml_max_cells).c_str())
+      ("outlier-gate", po::value<double>()->value_name("SD")->notifier(cli::atLeast("--outlier-gate", 0.0)),
+       described("down-weight readings this many predictive sd off (0 = off: Gaussian)", &LP::outlier_gate).c_str())
+      ("outlier-gate-db", po::value<double>()->value_name("DB")->notifier(cli::atLeast("--outlier-gate-db", 0.0)),
+       described("... and this many dB off the posterior mean", &LP::outlier_gate_db).c_str())
+      ("outlier-dof", po::value<double>()->value_name("NU")->notifier([](const double& v) {
+         if (!(std::isfinite(v) && v > 0.0))
+           throw cli::UsageError("--outlier-dof must be finite and > 0 (got " + cli::valueText(v) + ")");
+       }),
+       described("Student-t degrees of freedom of the gate's weight", &LP::outlier_dof).c_str());
+
+  const Sensing sensing;
+  cl.group("Sensing and receiver noise").add_options()
+      ("sensing", po::value<std::string>()->default_value(sensingModeName(sensing.mode))->value_name("waypoints|path")
+                      ->notifier(cli::oneOf("--sensing", {"waypoints", "path"})),
+       "waypoints: b_n readings per iteration at the waypoints (the paper); path: a reading every --reading-spacing "
+       "along the whole driven path (RIS: b_n at its cells)")
+      ("reading-spacing", po::value<double>()->value_name("M")->notifier([](const double& v) {
+         if (!(std::isfinite(v) && v > 0.0))
+           throw cli::UsageError("--reading-spacing must be finite and > 0 metres (got " + cli::valueText(v) + ")");
+       }),
+       "path sensing: metres between readings (default: one per cell step)")
+      ("noise-model", po::value<std::string>()->default_value(field::noiseModelName(sensing.noise.model))
+                          ->value_name("iid|ar1")->notifier(cli::oneOf("--noise-model", {"iid", "ar1"})),
+       "the agent's receiver noise: iid N(0, sigma^2) of the scenario (the paper), or ar1: AR(1) along its readings "
+       "plus a per-trial offset (D0 stays iid with --noise-sigma)")
+      ("noise-sigma", po::value<double>()->default_value(sensing.noise.sigma_db)->value_name("DB")
+                          ->notifier(cli::atLeast("--noise-sigma", 0.0)),
+       "ar1: marginal sd of the noise [dB]")
+      ("noise-rho", po::value<double>()->default_value(sensing.noise.rho)->value_name("R")->notifier([](const double& v) {
+         if (!(v > -1.0 && v < 1.0))
+           throw cli::UsageError("--noise-rho must be in (-1, 1) (got " + cli::valueText(v) + ")");
+       }),
+       "ar1: correlation of consecutive readings' noise")
+      ("receiver-offset", po::value<double>()->default_value(sensing.noise.offset_sd_db)->value_name("DB")
+                              ->notifier(cli::atLeast("--receiver-offset", 0.0)),
+       "ar1: sd of the per-trial receiver offset [dB]")
+      ("outlier-rate", po::value<double>()->default_value(sensing.noise.outlier_rate)->value_name("P")
+                           ->notifier(cli::inRange("--outlier-rate", 0.0, 1.0)),
+       "fraction of the agent's readings replaced by outliers (+60 dB spikes / -200 dBm, half each)");
 
   return cl;
 }
@@ -299,6 +345,22 @@ EvalOptions parseEvalArgs(const std::vector<std::string>& args)
   override(vm, "noise-variance", p.noise_variance_db2);
   override(vm, "acquisition", p.acquisition);
   override(vm, "connectivity", p.connectivity);
+  override(vm, "exact-max-readings", p.exact_max_readings);
+  override(vm, "inducing-max", p.inducing_max);
+  override(vm, "lml-max-cells", p.lml_max_cells);
+  override(vm, "outlier-gate", p.outlier_gate);
+  override(vm, "outlier-gate-db", p.outlier_gate_db);
+  override(vm, "outlier-dof", p.outlier_dof);
+  Sensing& s = o.sensing;
+  s.mode = sensingModeFromString(vm["sensing"].as<std::string>());
+  override(vm, "reading-spacing", s.reading_spacing_m);
+  if (vm.count("reading-spacing") && s.mode != SensingMode::kPath)
+    throw cli::UsageError("--reading-spacing needs --sensing path");
+  s.noise.model = field::noiseModelFromString(vm["noise-model"].as<std::string>());
+  override(vm, "noise-sigma", s.noise.sigma_db);
+  override(vm, "noise-rho", s.noise.rho);
+  override(vm, "receiver-offset", s.noise.offset_sd_db);
+  override(vm, "outlier-rate", s.noise.outlier_rate);
   try
   {
     localization::validate(p);

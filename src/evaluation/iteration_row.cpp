@@ -71,6 +71,7 @@ const std::vector<IterationColumn>& iterationColumns()
       fixedColumn("posterior_ms", &IterationRow::posterior_ms, 3, false),
       fixedColumn("acquisition_ms", &IterationRow::acquisition_ms, 3, false),
       fixedColumn("plan_ms", &IterationRow::plan_ms, 3, false),
+      integerColumn("fit_failures", &IterationRow::fit_failures, false),
   };
   return columns;
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "active_jammer_localization/evaluation/sensing.h"
 #include "active_jammer_localization/localization/localizer_params.h"
 
 namespace active_jammer_localization
@@ -20,6 +21,7 @@ struct EvalOptions
   int trials = 100;
   std::string profile = "best";
   localization::LocalizerParams params;  //!< the profile with every override applied
+  Sensing sensing;                       //!< where the agent reads, and its receiver noise (--sensing, --noise-model)
   std::vector<double> kappa_sweep;       //!< non-empty: one run per kappa, iterations cut at at_iteration
   int at_iteration = 30;
   std::uint64_t seed = 1;

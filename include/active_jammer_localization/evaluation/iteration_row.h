@@ -33,6 +33,7 @@ struct IterationRow
   double posterior_ms = std::numeric_limits<double>::quiet_NaN();
   double acquisition_ms = std::numeric_limits<double>::quiet_NaN();
   double plan_ms = std::numeric_limits<double>::quiet_NaN();
+  int fit_failures = 0;  //!< refits so far whose every start failed (the previous hyperparameters stayed)
 };
 
 /**

@@ -28,9 +28,13 @@ namespace localization
 enum class ReadingStatus
 {
   kAccepted,
-  kRejectedNonFinite,  //!< NaN/inf position, value or variance
+  kRejectedNonFinite,  //!< NaN/inf position, value or variance, a variance <= 0, or |value| > kMaxAbsDbm
   kRejectedOffMap      //!< position outside the grid
 };
+
+/** @brief Largest |rss_dbm| a reading may have [dBm]: no receiver reports more, and squares of much larger values
+ *         overflow the standardisation. */
+constexpr double kMaxAbsDbm = 1000.0;
 
 /** @brief Counters of addReading() outcomes. Readings inside the grid but outside F are accepted and counted. */
 struct ReadingCounters
@@ -39,6 +43,7 @@ struct ReadingCounters
   long rejected_nonfinite = 0;
   long rejected_off_map = 0;
   long outside_feasible = 0;  //!< accepted readings whose cell is not in F (obstacle/courtyard)
+  long gated = 0;             //!< readings update() down-weighted as outliers (LocalizerParams::outlier_gate)
 };
 
 /** @brief A position estimate. */
@@ -53,7 +58,7 @@ struct Estimate
 /** @brief The loop's estimates and credible region after the last update(). */
 struct Estimates
 {
-  Estimate boe;       //!< best observed: the cell of the highest reading so far (D0 included)
+  Estimate boe;       //!< best observed: the cell of the highest reading so far (D0 included; gated outliers not)
   Estimate sme;       //!< surrogate: argmax of the GP mean over F
   Estimate theta;     //!< physics mean's source position (LogDistance mean only)
   /** @brief F indices of the credible region {mu + beta sigma >= max(mu - beta sigma)}; empty without variance. */
@@ -99,9 +104,11 @@ struct StepResult
  * @brief The BO loop of DESIGN.md over one world: readings D, agent cell, GP surrogate, acquisition over F, and a
  *        sampling strategy (A-UCB*, A-UCB* delta = inf, RM, RIS).
  *
- * Use: addReading() for D0 and for every new reading, update() to ingest them into the surrogate
- * (gp::ExactGpSurrogate: refits as the gp::RefitPolicy of LocalizerParams decides, rank-b posterior updates in
- * between), estimates(), then plan() for the next path and waypoints (the agent moves to the path's end).
+ * Use: addReading() for D0 and for every new reading, update() to ingest all of them into the surrogate
+ * (gp::BoundedGpSurrogate: the exact GP up to LocalizerParams::exact_max_readings readings, then readings merged
+ * per cell with at most inducing_max rows; refits as the gp::RefitPolicy of LocalizerParams decides, rank-b
+ * posterior updates in between), estimates(), then plan() for the next path and waypoints (the agent moves to the
+ * path's end).
  * step() = update() + plan(); plan() = acquire() + the strategy. A node that plans elsewhere (gp_mapper) calls
  * acquire() alone after each update(). Not thread-safe; one instance per trial. The world must outlive the localizer.
  */
@@ -155,9 +162,16 @@ public:
   const LocalizerParams& params() const { return params_; }
   int updates() const { return updates_; }
   int refits() const { return surrogate_->refitPolicy().refits(); }
+  /** @brief Refits that failed (the previous hyperparameters stayed). */
   int fitFailures() const { return surrogate_->refitPolicy().failures(); }
-  /** @brief Readings in the model. */
+  /** @brief Readings in the model (every accepted reading after update(); readingCounters().accepted counts them
+   *         at addReading()). */
   long readings() const { return static_cast<long>(y_all_.size()); }
+  /** @brief Readings accepted but not yet in the model (queued for the next update()). */
+  long pending() const { return static_cast<long>(pending_.size()); }
+  /** @brief The model's sizes: regime (exact / merged), readings, merged cells, GP rows, centre (inducing) cells,
+   *         rows of the last refit's LML, posterior rebuilds. */
+  gp::SurrogateStats modelStats() const { return surrogate_->stats(); }
 
 private:
   struct Pending
@@ -166,7 +180,11 @@ private:
     double y;
     double scale;
     world::Cell cell;
+    bool gated = false;
   };
+
+  /** @brief The outlier gate over the pending readings (LocalizerParams::outlier_gate). */
+  void gateOutliers();
 
   /** @brief The unfitted regressor (two-scale kernel, the configured mean) every cold refit starts from. */
   gp::GpRegressor makeRegressor() const;
