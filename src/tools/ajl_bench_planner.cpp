@@ -107,7 +107,8 @@ BenchMap scenarioMap(const Options& opt)
   m.feasible = world::FeasibleSet(m.geometry, m.obstacle);
 
   // Readings: cells drawn uniformly from the scenario's F, y = field + N(0, noise_variance).
-  const field::FieldMap& f = *field::GroundTruth::load(w).field();
+  const field::FieldMapConstPtr field_map = field::GroundTruth::load(w).field();  // a copy: the truth is a temporary
+  const field::FieldMap& f = *field_map;
   const world::FeasibleSet& cf = w.feasibleSet();
   std::mt19937 rng(opt.seed);
   std::uniform_int_distribution<int> pick(0, static_cast<int>(cf.size()) - 1);

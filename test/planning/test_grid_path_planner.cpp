@@ -112,6 +112,30 @@ TEST_F(GridPathPlannerTest, ReusedAucbStarPlannerFollowsEachNewMap)
   }
 }
 
+namespace
+{
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define AJL_TEST_LEAK_CHECKED 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define AJL_TEST_LEAK_CHECKED 1
+#endif
+#ifdef AJL_TEST_LEAK_CHECKED
+constexpr bool kLeakChecked = true;
+#else
+constexpr bool kLeakChecked = false;
+#endif
+
+/** OMPL 1.6 (Debian 12) planners that leak states their solve() clones (LeakSanitizer, one run each; upstream
+ *  ompl/ompl#833 for LazyPRM): not our leaks, so the AddressSanitizer build does not run them (docs/PLANNING.md). */
+bool leaksStatesInOmpl(const std::string& name)
+{
+  return name == "LazyPRM" || name == "LazyPRMstar" || name == "SORRTstar" || name == "SST";
+}
+}  // namespace
+
 TEST_F(GridPathPlannerTest, SamplingPlannersGiveValidCellPaths)
 {
   // The named ones must reach the goal on this easy map; every other planner must at least give a valid path.
@@ -122,6 +146,8 @@ TEST_F(GridPathPlannerTest, SamplingPlannersGiveValidCellPaths)
   for (const std::string& name : geometricPlannerNames())
   {
     if (name == kAucbStarName)
+      continue;
+    if (kLeakChecked && leaksStatesInOmpl(name))
       continue;
     SCOPED_TRACE(name);
     const bool named = name == "RRTstar" || name == "PRMstar" || name == "LazyPRMstar" || name == "BITstar";

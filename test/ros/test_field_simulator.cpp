@@ -53,7 +53,8 @@ TEST(FieldSimulator, PublishesNoisyReadingsAtThePose)
   world::WorldParams wp;
   wp.build_octree = false;
   const world::WorldModel w = world::WorldModel::load(scenario, wp);
-  const field::FieldMap& f = *field::GroundTruth::load(w).field();
+  const field::FieldMapConstPtr field_map = field::GroundTruth::load(w).field();  // a copy: the truth is a temporary
+  const field::FieldMap& f = *field_map;
   const double truth = std::max(f.rssAt(fx, fy), *w.scenario().measurement.floor_dbm);
   ASSERT_THROW(f.rssAt(bx, by), std::invalid_argument);
 
