@@ -4,6 +4,8 @@
 
 #include <limits>
 
+#include "active_jammer_localization/world/grid_geometry.h"
+
 namespace active_jammer_localization
 {
 namespace world
@@ -21,6 +23,20 @@ struct Reading
   double variance = std::numeric_limits<double>::quiet_NaN();
   double time = 0.0;     //!< [s] (ROS time in the nodes, iteration-based in the evaluation)
 };
+
+/** @brief Whether a reading can enter a model of the grid (checkReading()). */
+enum class ReadingValidity
+{
+  kValid,
+  kNonFinite,  //!< NaN/inf position or value, or a variance that is negative, zero or inf (NaN = not reported)
+  kOffMap      //!< position outside the grid
+};
+
+/**
+ * @brief The checks a reading must pass before it enters a model: finite position and value, a variance that is
+ *        NaN (not reported) or finite and > 0, a position inside the grid. Readings on obstacles are valid.
+ */
+ReadingValidity checkReading(const Reading& reading, const GridGeometry& geometry);
 
 }  // namespace world
 }  // namespace active_jammer_localization
