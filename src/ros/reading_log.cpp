@@ -13,7 +13,8 @@ namespace active_jammer_localization
 {
 namespace
 {
-constexpr const char* kHeader = "# ajl-reading-log/1\n# event,time_s,x_m,y_m,rss_dbm,variance_db2\n";
+constexpr const char* kHeader =
+    "# ajl-reading-log/2\n# event,time_s,x_m,y_m,rss_dbm,variance_db2 (R) | U,readings_ingested | X\n";
 
 double parseDouble(const std::string& s, const std::string& where)
 {
@@ -72,7 +73,7 @@ std::string ReadingLog::format(const LogEvent& e)
   switch (e.type)
   {
     case LogEvent::Type::kUpdate:
-      return "U";
+      return e.count < 0 ? std::string("U") : "U," + std::to_string(e.count);
     case LogEvent::Type::kReset:
       return "X";
     case LogEvent::Type::kReading:
@@ -84,13 +85,13 @@ std::string ReadingLog::format(const LogEvent& e)
   return buf;
 }
 
-void ReadingLog::append(const LogEvent& event)
+bool ReadingLog::append(const LogEvent& event)
 {
   if (file_ == nullptr)
-    return;
+    return false;
   const std::string line = format(event) + "\n";
-  std::fputs(line.c_str(), file_);
-  std::fflush(file_);  // never lose an accepted reading to a crash
+  const bool written = std::fputs(line.c_str(), file_) >= 0;
+  return std::fflush(file_) == 0 && written;  // flushed: never lose an accepted reading to a crash
 }
 
 LogContents ReadingLog::read(const std::string& path)
@@ -122,6 +123,14 @@ LogContents ReadingLog::read(const std::string& path)
     LogEvent e;
     if (line == "U")
       e.type = LogEvent::Type::kUpdate;
+    else if (line.rfind("U,", 0) == 0)
+    {
+      e.type = LogEvent::Type::kUpdate;
+      const double n = parseDouble(line.substr(2), where);
+      if (!(n >= 0.0) || n != std::floor(n))
+        throw std::runtime_error(where + ": an update mark needs a reading count >= 0, got '" + line.substr(2) + "'");
+      e.count = static_cast<long>(n);
+    }
     else if (line == "X")
       e.type = LogEvent::Type::kReset;
     else if (line.rfind("R,", 0) == 0)

@@ -17,11 +17,15 @@ struct LogEvent
   enum class Type
   {
     kReading,  //!< "R,time_s,x,y,rss_dbm,variance" (map frame, metres, dBm, dB^2; variance nan = nominal)
-    kUpdate,   //!< "U": the queued readings were ingested (JammerLocalizer::update() + acquire())
+    kUpdate,   //!< "U,<count>": the oldest <count> readings not yet ingested were (JammerLocalizer::update() +
+               //!< acquire()); "U" (count -1, format 1): all of them
     kReset     //!< "X": the model was reset; earlier events no longer count
   };
   Type type = Type::kReading;
   world::Reading reading;  //!< kReading only
+  /** @brief kUpdate: readings the update ingested, the oldest not yet ingested first (gp_mapper queues readings
+   *         while an update runs, so an update mark may follow readings of the next batch); -1 = all of them. */
+  long count = -1;
 };
 
 /** @brief A parsed log or save file: its events and the `# state <key> <value>` lines of a save file. */
@@ -32,8 +36,9 @@ struct LogContents
 };
 
 /**
- * @brief Append-only reading log of gp_mapper (format `ajl-reading-log/1`, CSV, one event per line, doubles
- *        written with 17 significant digits so a replay reproduces the model bit for bit).
+ * @brief Append-only reading log of gp_mapper (format `ajl-reading-log/2`, CSV, one event per line, doubles
+ *        written with 17 significant digits so a replay reproduces the model bit for bit). Format 2 adds the count
+ *        to the update mark (`U,<count>`); files of format 1 (`U` = every reading not yet ingested) read the same.
  *
  * Every line is flushed when written, so a crash loses nothing that was accepted. The same format (plus
  * `# state` lines) is the ~save file; replaying either with its update marks rebuilds the same model.
@@ -55,8 +60,9 @@ public:
   const std::string& path() const { return path_; }
   void close();
 
-  /** @brief Append one event and flush. No-op when not open. */
-  void append(const LogEvent& event);
+  /** @brief Append one event and flush. @return true when the line was written and flushed; false when the log is
+   *          not open (no-op) or the write failed (disk full, ...) */
+  bool append(const LogEvent& event);
 
   /** @brief One event as its log line (no newline). */
   static std::string format(const LogEvent& event);
