@@ -48,7 +48,8 @@ if(NOT DEFINED CATKIN_DEVEL_PREFIX AND CMAKE_BINARY_DIR STREQUAL "${CMAKE_SOURCE
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp tf2 tf2_ros std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs message_generation)
+  roscpp tf2 tf2_ros std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs diagnostic_msgs diagnostic_updater
+  message_generation)
 # After find_package(catkin): a gtest that catkin builds from source (ROS Noetic) keeps its own warnings.
 if(AJL_WERROR)
   add_compile_options(-Werror)
@@ -133,7 +134,8 @@ endforeach()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${AJL_CORE_LIBRARIES} ${PROJECT_NAME}_ros
-  CATKIN_DEPENDS roscpp tf2 tf2_ros std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs message_runtime
+  CATKIN_DEPENDS roscpp tf2 tf2_ros std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs diagnostic_msgs
+                 diagnostic_updater message_runtime
   DEPENDS EIGEN3 OCTOMAP OMPL)
 
 # ---------------------------------------------------------------------------------------------------------------------

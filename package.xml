@@ -22,6 +22,8 @@
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>visualization_msgs</depend>
+  <depend>diagnostic_msgs</depend>
+  <depend>diagnostic_updater</depend>
   <depend>ompl</depend>
   <!-- MRPT 2 (maps, img, ros1bridge): no one key has it everywhere. ROS distributions: the mrpt_ros packages;
        Debian's rosdep (ROS_DISTRO debian or Debian): key mrpt = libmrpt-dev 2.5 (on Ubuntu 20.04 that key is MRPT 1.5). -->

@@ -32,6 +32,23 @@ min_batch: 1
 min_readings: 3
 # A partial batch is ingested after waiting this long [s]. Range: > 0.0. Default 2.0.
 max_wait: 2.0
+# queued: an update ingests every reading queued since the last one (at least min_batch), so the node never falls
+# behind; fixed: exactly min_batch readings per update (the same readings give the same updates whatever their timing,
+# but the queue grows when readings come faster than updates). Range: one of: queued, fixed. Default queued.
+batching: queued
+# Subscriber queue of readings: holds the readings that arrive while the callback thread is busy (a service call, a tf2
+# wait) [messages]. Range: >= 1. Default 10000.
+reading_queue_size: 10000
+# ~status and /diagnostics report p95 and max update time over this many updates [updates]. Range: >= 1. Default 100.
+timing_window: 100
+# /diagnostics WARN when more accepted readings than this wait in the node's queue for an update [readings]. Range: >=
+# 1. Default 250.
+diag_queue_warn: 250
+# /diagnostics WARN when the last update took longer than this [s]. Range: > 0.0. Default 1.0.
+diag_update_warn: 1.0
+# /diagnostics ERROR after this many consecutive hyperparameter refits failed (an update that throws is an ERROR at
+# once). Range: >= 1. Default 3.
+diag_fit_failures_error: 3
 # Append every accepted reading (and update/reset marks) to the reading log. Default true.
 log_readings: true
 # Reading log path; absent = $ROS_HOME/active_jammer_localization/<node>_readings.csv (ROS_HOME = ~/.ros).

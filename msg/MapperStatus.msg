@@ -1,15 +1,24 @@
-# gp_mapper's reading counters and timings (topic ~status, published after every reading batch and at 1 Hz).
+# gp_mapper's reading counters and timings (topic ~status: after every reading, every update and at 1 Hz).
+# Invariants: received == accepted + rejected_nonfinite + rejected_off_map + rejected_transform at every message;
+# with the reading log on, logged == accepted; once the node is quiet, readings == accepted and queued == 0.
 std_msgs/Header header
 uint32 received               # reading messages received
-uint32 accepted               # accepted into the model (and the reading log)
+uint32 accepted               # passed the checks (finite, on the map, transformable); logged and queued for the model
 uint32 rejected_nonfinite     # NaN/inf position, rss_dbm or variance (warned, counted)
 uint32 rejected_off_map       # position outside the grid (warned, counted)
 uint32 rejected_transform     # no tf2 transform from the reading's frame into the map frame (warned, counted)
-uint32 outside_feasible       # accepted readings whose cell is an obstacle/courtyard (not in F)
+uint32 logged                 # accepted readings written (and flushed) to the reading log (0 when it is off)
+uint32 queued                 # accepted readings in the node's queue, not yet in the model
+uint32 outside_feasible       # readings in the model whose cell is an obstacle/courtyard (not in F)
 uint32 readings               # readings in the model
-uint32 pending                # accepted readings waiting for the next update
+uint32 pending                # readings in the model that no successful update has ingested yet (a failed update)
 uint32 updates                # model updates since start/reset
 uint32 refits                 # hyperparameter refits
 uint32 fit_failures           # refits that kept the previous hyperparameters
-float64 last_update_ms        # wall time of the last update: GP + posterior + acquisition [ms]
+float64 last_update_ms        # wall time of the last update: GP + posterior + acquisition + output messages [ms]
+time last_update_time         # when the last update finished (ROS time; 0 = none yet)
+float64 p95_update_ms         # 95th percentile of the update time over the last update_window updates [ms]
+float64 max_update_ms         # longest update over the same window [ms]
+uint32 update_window          # updates in that window (at most ~timing_window)
+uint32 rss_kb                 # the node's resident memory (VmRSS of /proc/self/status) [kB], refreshed at 1 Hz
 string reading_log            # path of the append-only reading log ("" = disabled)

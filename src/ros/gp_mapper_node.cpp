@@ -1,22 +1,30 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "active_jammer_localization/ros/gp_mapper_node.h"
 
+#include <diagnostic_msgs/DiagnosticStatus.h>
 #include <geometry_msgs/PointStamped.h>
+#include <ros/callback_queue.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2/LinearMath/Transform.h>
 #include <tf2/exceptions.h>
 
-#include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <optional>
 #include <sstream>
+#include <utility>
 
+#include "active_jammer_localization/ros/param_reader.h"
 #include "active_jammer_localization/world/scenario.h"
 
 namespace active_jammer_localization
 {
 namespace
 {
+using Clock = std::chrono::steady_clock;
+
 std::string defaultLogDir()
 {
   if (const char* home = std::getenv("ROS_HOME"))
@@ -45,7 +53,43 @@ std::string joinVector(const Eigen::VectorXd& v)
     ss << (k ? " " : "") << v[k];
   return ss.str();
 }
+
+/** The process's resident memory [kB] (VmRSS in /proc/self/status); 0 where there is no /proc. */
+std::uint32_t residentKb()
+{
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("VmRSS:", 0) == 0)
+      return static_cast<std::uint32_t>(std::strtoul(line.c_str() + 6, nullptr, 10));
+  return 0;
+}
+
+/** A callback on a ROS callback queue that runs a function (the worker hands its outputs to a ROS thread). */
+class FunctionCallback : public ros::CallbackInterface
+{
+public:
+  explicit FunctionCallback(std::function<void()> f) : f_(std::move(f)) {}
+  CallResult call() override
+  {
+    f_();
+    return Success;
+  }
+
+private:
+  std::function<void()> f_;
+};
 }  // namespace
+
+/** The messages of one update. */
+struct GpMapperNode::Outputs
+{
+  FloatGridPtr raw;  // null when the acquisition map is not over F
+  std::optional<std::pair<nav_msgs::OccupancyGrid, GridScale>> acquisition, mean, stddev;
+  std::optional<geometry_msgs::PointStamped> sme, boe, theta;
+  JammerEstimate estimates;
+  visualization_msgs::MarkerArray markers;
+};
 
 GpMapperNode::GpMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh, std::shared_ptr<tf2_ros::Buffer> tf)
   : nh_(nh), pnh_(pnh), tf_(std::move(tf))
@@ -55,6 +99,21 @@ GpMapperNode::GpMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh, std::shared_
     tf_ = std::make_shared<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_);
   }
+}
+
+GpMapperNode::~GpMapperNode()
+{
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    stop_ = true;
+  }
+  queue_cv_.notify_all();
+  if (worker_.joinable())
+    worker_.join();
+  // Outputs the worker posted but no ROS thread ran yet refer to this node: drop them.
+  if (ros::CallbackQueueInterface* q = nh_.getCallbackQueue())
+    if (auto* queue = dynamic_cast<ros::CallbackQueue*>(q))
+      queue->removeByID(reinterpret_cast<std::uint64_t>(this));
 }
 
 bool GpMapperNode::loadParams()
@@ -69,6 +128,12 @@ bool GpMapperNode::loadParams()
     min_batch_ = r.get<int>("min_batch");
     min_readings_ = r.get<int>("min_readings");
     max_wait_s_ = r.get<double>("max_wait");
+    fixed_batches_ = r.get<std::string>("batching") == "fixed";
+    reading_queue_size_ = r.get<int>("reading_queue_size");
+    timing_window_ = r.get<int>("timing_window");
+    diag_queue_warn_ = r.get<int>("diag_queue_warn");
+    diag_update_warn_s_ = r.get<double>("diag_update_warn");
+    diag_fit_failures_error_ = r.get<int>("diag_fit_failures_error");
     log_readings_ = r.get<bool>("log_readings");
     reading_log_path_ = r.getOptional<std::string>("reading_log")
                             .value_or(defaultLogDir() + "/" + nodeBaseName(pnh_) + "_readings.csv");
@@ -86,6 +151,7 @@ bool GpMapperNode::loadParams()
     return false;
   }
   r.warnUnknownKeys();
+  update_ms_ = TimingWindow(static_cast<std::size_t>(timing_window_));
   world_params_.build_octree = false;  // the GP needs the grid and heights only
   // gp_mapper computes the acquisition map over F for aucb_planner, which holds the strategy.
   params_.strategy = "aucb";
@@ -109,15 +175,6 @@ bool GpMapperNode::initialize()
     frame_id_ = world_.scenario().frame_id.empty() ? "map" : world_.scenario().frame_id;
   for (const std::string& w : world_.warnings())
     ROS_WARN_STREAM(pnh_.getNamespace() << ": scenario: " << w);
-  try
-  {
-    resetModel();
-  }
-  catch (const std::exception& e)
-  {
-    ROS_FATAL_STREAM(pnh_.getNamespace() << ": cannot create the localizer: " << e.what());
-    return false;
-  }
 
   const bool latch = true;
   mean_pub_ = pnh_.advertise<nav_msgs::OccupancyGrid>("mean", 1, latch);
@@ -134,8 +191,12 @@ bool GpMapperNode::initialize()
   markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, latch);
   status_pub_ = pnh_.advertise<MapperStatus>("status", 10, latch);
 
+  std::shared_ptr<Outputs> resumed;
   try
   {
+    std::lock_guard<std::mutex> model(model_mutex_);
+    std::lock_guard<std::mutex> queue(queue_mutex_);
+    resetModel();
     if (!resume_from_.empty())
       replay(resume_from_, false);
     if (log_readings_)
@@ -151,21 +212,30 @@ bool GpMapperNode::initialize()
       }
       status_.reading_log = reading_log_path_;
     }
+    // Replayed readings count as received, accepted and (in this session's log) logged.
+    status_.received = status_.accepted = static_cast<std::uint32_t>(readings_.size() + queue_.size());
+    status_.logged = log_.isOpen() ? status_.accepted : 0;
+    if (localizer_->updates() > 0)
+      resumed = buildOutputs();
   }
   catch (const std::exception& e)
   {
     ROS_FATAL_STREAM(pnh_.getNamespace() << ": " << e.what());
     return false;
   }
-  if (localizer_->updates() > 0)
-    publishOutputs();
+  if (resumed)
+    publishOutputs(*resumed);
 
-  // A large queue: readings are never dropped while an update runs.
-  reading_sub_ = nh_.subscribe("readings", 1000, &GpMapperNode::readingCallback, this);
+  diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh_, pnh_, pnh_.getNamespace());
+  diagnostics_->setHardwareID("none");  // a software node
+  diagnostics_->add("readings and model", this, &GpMapperNode::diagnose);
+
+  worker_ = std::thread(&GpMapperNode::workerLoop, this);
+  reading_sub_ = nh_.subscribe("readings", static_cast<std::uint32_t>(reading_queue_size_),
+                              &GpMapperNode::readingCallback, this);
   reset_srv_ = pnh_.advertiseService("reset", &GpMapperNode::resetService, this);
   save_srv_ = pnh_.advertiseService("save", &GpMapperNode::saveService, this);
   load_srv_ = pnh_.advertiseService("load", &GpMapperNode::loadService, this);
-  flush_timer_ = nh_.createTimer(ros::Duration(std::min(0.1, max_wait_s_)), &GpMapperNode::flushTimerCallback, this);
   status_timer_ = nh_.createTimer(ros::Duration(1.0), &GpMapperNode::statusTimerCallback, this);
   publishStatus();
   ROS_INFO_STREAM(pnh_.getNamespace() << ": scenario " << world_.scenario().name << " (" << world_.geometry().nx
@@ -173,7 +243,8 @@ bool GpMapperNode::initialize()
                                       << world_.feasibleSet().size() << "), frame " << frame_id_ << ", mean "
                                       << localization::meanKindName(params_.mean) << ", acquisition "
                                       << params_.acquisition << " kappa " << params_.kappa << ", min_batch "
-                                      << min_batch_ << ", reading log "
+                                      << min_batch_ << " (" << (fixed_batches_ ? "fixed" : "queued")
+                                      << " batches), reading queue " << reading_queue_size_ << ", reading log "
                                       << (log_readings_ ? reading_log_path_ : std::string("off")));
   return true;
 }
@@ -186,14 +257,22 @@ void GpMapperNode::resetModel()
   const world::Cell centre{g.nx / 2, g.ny / 2};
   const world::Cell start = F.cell(static_cast<std::size_t>(std::max(0, F.nearestIndex(centre))));
   localizer_ = std::make_unique<localization::JammerLocalizer>(world_, params_, start);
-  events_.clear();
   readings_.clear();
-  pending_ = 0;
   best_rss_ = -std::numeric_limits<double>::infinity();
   last_acquire_ = localization::AcquireResult();
+  newest_stamp_ = ros::Time();
+  queue_.clear();
+  events_.clear();
+  in_model_since_update_ = 0;
+  update_ms_.clear();
+  fit_failure_streak_ = 0;
+  last_update_threw_ = false;
+  last_error_.clear();
   const std::string log = status_.reading_log;
+  const std::uint32_t rss = status_.rss_kb;
   status_ = MapperStatus();
   status_.reading_log = log;
+  status_.rss_kb = rss;
 }
 
 bool GpMapperNode::toMapFrame(const RssReading& msg, double& x, double& y, std::string& why) const
@@ -224,64 +303,80 @@ bool GpMapperNode::toMapFrame(const RssReading& msg, double& x, double& y, std::
 
 void GpMapperNode::readingCallback(const RssReadingConstPtr& msg)
 {
-  ++status_.received;
+  // The tf2 wait (at most tf_timeout) happens before the lock: the worker and the services never wait for it.
   double x = 0.0, y = 0.0;
   std::string why;
-  if (!toMapFrame(*msg, x, y, why))
-  {
-    ++status_.rejected_transform;
-    ROS_WARN_STREAM_THROTTLE(1.0, pnh_.getNamespace() << ": reading in frame '" << msg->header.frame_id
-                                                      << "' rejected, no transform into " << frame_id_ << ": " << why
-                                                      << " (" << status_.rejected_transform << " so far)");
-    publishStatus();
-    return;
-  }
+  const bool transformed = toMapFrame(*msg, x, y, why);
   world::Reading r;
   r.x = x;
   r.y = y;
   r.rss_dbm = msg->rss_dbm;
-  // 0 = "not reported" (nominal noise); negative or inf values reach the core, which rejects them.
+  // 0 = "not reported" (nominal noise); negative or inf values are rejected by the check.
   r.variance = msg->variance == 0.0 ? std::numeric_limits<double>::quiet_NaN() : msg->variance;
-  r.time = msg->header.stamp.isZero() ? ros::Time::now().toSec() : msg->header.stamp.toSec();
-  const localization::ReadingStatus s = localizer_->addReading(r);
-  if (s != localization::ReadingStatus::kAccepted)
-  {
-    const bool off_map = s == localization::ReadingStatus::kRejectedOffMap;
-    if (off_map)
-      ++status_.rejected_off_map;
-    else
-      ++status_.rejected_nonfinite;
-    ROS_WARN_STREAM_THROTTLE(1.0, pnh_.getNamespace()
-                                      << ": reading (" << x << ", " << y << ") = " << msg->rss_dbm << " dBm, variance "
-                                      << msg->variance << " rejected: "
-                                      << (off_map ? "outside the grid" : "NaN/inf value or invalid variance") << " ("
-                                      << status_.rejected_off_map << " off map, " << status_.rejected_nonfinite
-                                      << " non-finite so far)");
-    publishStatus();
-    return;
-  }
   const ros::Time stamp = msg->header.stamp.isZero() ? ros::Time::now() : msg->header.stamp;
-  if (pending_ == 0 || stamp > newest_stamp_)
-    newest_stamp_ = stamp;
-  queue(r, true);
-  if (pending_ >= min_batch_ && static_cast<long>(readings_.size()) >= min_readings_)
-    updateAndPublish();
-  else
-    publishStatus();
+  r.time = stamp.toSec();
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    ++status_.received;
+    if (!transformed)
+    {
+      ++status_.rejected_transform;
+      ROS_WARN_STREAM_THROTTLE(1.0, pnh_.getNamespace() << ": reading in frame '" << msg->header.frame_id
+                                                        << "' rejected, no transform into " << frame_id_ << ": "
+                                                        << why << " (" << status_.rejected_transform << " so far)");
+    }
+    else if (const world::ReadingValidity v = world::checkReading(r, world_.geometry());
+             v != world::ReadingValidity::kValid)
+    {
+      const bool off_map = v == world::ReadingValidity::kOffMap;
+      if (off_map)
+        ++status_.rejected_off_map;
+      else
+        ++status_.rejected_nonfinite;
+      ROS_WARN_STREAM_THROTTLE(1.0, pnh_.getNamespace()
+                                        << ": reading (" << x << ", " << y << ") = " << msg->rss_dbm
+                                        << " dBm, variance " << msg->variance << " rejected: "
+                                        << (off_map ? "outside the grid" : "NaN/inf value or invalid variance")
+                                        << " (" << status_.rejected_off_map << " off map, "
+                                        << status_.rejected_nonfinite << " non-finite so far)");
+    }
+    else
+    {
+      ++status_.accepted;
+      if (recordReading(r, true))
+        ++status_.logged;
+      queue_.push_back(Queued{r, stamp, Clock::now()});
+      status_.queued = static_cast<std::uint32_t>(queue_.size());
+    }
+  }
+  queue_cv_.notify_one();
+  publishStatus();
 }
 
-void GpMapperNode::queue(const world::Reading& r, bool log)
+bool GpMapperNode::recordReading(const world::Reading& r, bool log)
 {
-  // The core already holds the reading (addReading); remember it for markers, the log and save.
   LogEvent e{LogEvent::Type::kReading, r};
   events_.push_back(e);
-  if (log)
-    log_.append(e);
-  readings_.push_back(r);
-  best_rss_ = std::max(best_rss_, r.rss_dbm);
-  if (pending_ == 0)
-    pending_since_ = ros::Time::now();
-  ++pending_;
+  return log && log_.append(e);
+}
+
+void GpMapperNode::addToModel(const std::vector<Queued>& batch)
+{
+  for (const Queued& q : batch)
+  {
+    // checkReading() passed in the callback, so the localizer accepts it; a disagreement would be a bug.
+    if (localizer_->addReading(q.reading) != localization::ReadingStatus::kAccepted)
+    {
+      ROS_ERROR_STREAM_THROTTLE(5.0, pnh_.getNamespace() << ": the localizer rejected a checked reading ("
+                                                         << q.reading.x << ", " << q.reading.y << ")");
+      continue;
+    }
+    readings_.push_back(q.reading);
+    best_rss_ = std::max(best_rss_, q.reading.rss_dbm);
+    if (q.stamp > newest_stamp_)
+      newest_stamp_ = q.stamp;
+    ++in_model_since_update_;
+  }
 }
 
 bool GpMapperNode::ingest()
@@ -301,15 +396,14 @@ bool GpMapperNode::ingest()
                                                        << " (" << e.what() << "); the model keeps its last agent cell");
   }
   last_acquire_ = localizer_->acquire();
-  pending_ = 0;
-  events_.push_back(LogEvent{LogEvent::Type::kUpdate, {}});
+  in_model_since_update_ = 0;
   return true;
 }
 
-void GpMapperNode::updateAndPublish()
+bool GpMapperNode::timedIngest()
 {
-  const auto t0 = std::chrono::steady_clock::now();
   bool updated = false;
+  std::string error;
   try
   {
     updated = ingest();
@@ -317,55 +411,72 @@ void GpMapperNode::updateAndPublish()
   catch (const std::exception& e)
   {
     // Never crash on a numerical failure: keep the readings (they are logged) and try again with the next batch.
-    ROS_ERROR_STREAM_THROTTLE(5.0, pnh_.getNamespace() << ": model update failed: " << e.what());
+    error = e.what();
+    ROS_ERROR_STREAM_THROTTLE(5.0, pnh_.getNamespace() << ": model update failed: " << error);
   }
-  if (!updated)
-    return;
-  log_.append(LogEvent{LogEvent::Type::kUpdate, {}});
-  publishOutputs();
-  status_.last_update_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  publishStatus();
+  std::lock_guard<std::mutex> lock(queue_mutex_);
+  last_update_threw_ = !error.empty();
+  if (!error.empty())
+    last_error_ = error;
+  syncModelCounters();
+  return updated;
 }
 
-void GpMapperNode::publishOutputs()
+void GpMapperNode::syncModelCounters()
 {
-  const ros::Time now = ros::Time::now();
-  const ros::Time stamp = newest_stamp_.isZero() ? now : newest_stamp_;
   const localization::JammerLocalizer& L = *localizer_;
-  const Eigen::VectorXd mean = L.posteriorMean();
-  const Eigen::VectorXd variance = L.posteriorVariance();
+  const auto refits = static_cast<std::uint32_t>(L.refits());
+  const auto failures = static_cast<std::uint32_t>(L.fitFailures());
+  if (refits > status_.refits)
+  {
+    const std::uint32_t failed = failures - std::min(failures, status_.fit_failures);
+    // Every refit since the last look failed: the streak goes on; otherwise it restarts with the failed ones.
+    fit_failure_streak_ = failed >= refits - status_.refits ? fit_failure_streak_ + static_cast<int>(failed)
+                                                            : static_cast<int>(failed);
+  }
+  status_.readings = static_cast<std::uint32_t>(readings_.size());
+  status_.pending = static_cast<std::uint32_t>(in_model_since_update_);
+  status_.outside_feasible = static_cast<std::uint32_t>(L.readingCounters().outside_feasible);
+  status_.updates = static_cast<std::uint32_t>(L.updates());
+  status_.refits = refits;
+  status_.fit_failures = failures;
+  status_.queued = static_cast<std::uint32_t>(queue_.size());
+}
+
+std::shared_ptr<GpMapperNode::Outputs> GpMapperNode::buildOutputs() const
+{
+  auto out = std::make_shared<Outputs>();
+  const ros::Time stamp = newest_stamp_.isZero() ? ros::Time::now() : newest_stamp_;
+  const localization::JammerLocalizer& L = *localizer_;
+  const Eigen::VectorXd& mean = L.posteriorMean();
+  const Eigen::VectorXd& variance = L.posteriorVariance();
   const Eigen::VectorXd& acq = L.acquisitionMap();
   const std::size_t nF = world_.feasibleSet().size();
 
-  // The planner link first: it is what the latency is about.
   if (static_cast<std::size_t>(acq.size()) == nF)
   {
-    FloatGridPtr raw =
-        boost::make_shared<FloatGrid>(toFloatGrid(world_, acq, params_.acquisition, "dBm", frame_id_, stamp));
-    raw->readings = static_cast<std::uint32_t>(L.readings());
-    raw->update = static_cast<std::uint32_t>(L.updates());
-    raw->has_target = last_acquire_.target.has_value();  // the planner plans to it instead of the argmax
-    if (raw->has_target)
-      raw->target = cellCenter(world_.geometry(), *last_acquire_.target);
-    if (acquisition_callback_)
-      acquisition_callback_(raw);
-    acquisition_raw_pub_.publish(FloatGridConstPtr(raw));  // intra-process subscribers get the pointer
+    out->raw = boost::make_shared<FloatGrid>(toFloatGrid(world_, acq, params_.acquisition, "dBm", frame_id_, stamp));
+    out->raw->readings = static_cast<std::uint32_t>(L.readings());
+    out->raw->update = static_cast<std::uint32_t>(L.updates());
+    out->raw->has_target = last_acquire_.target.has_value();  // the planner plans to it instead of the argmax
+    if (out->raw->has_target)
+      out->raw->target = cellCenter(world_.geometry(), *last_acquire_.target);
     GridScale scale;
-    acquisition_pub_.publish(toDisplayGrid(world_, acq, "acquisition", "dBm", frame_id_, stamp, display_z_, scale));
-    acquisition_scale_pub_.publish(scale);
+    nav_msgs::OccupancyGrid grid = toDisplayGrid(world_, acq, "acquisition", "dBm", frame_id_, stamp, display_z_, scale);
+    out->acquisition.emplace(std::move(grid), scale);
   }
   if (static_cast<std::size_t>(mean.size()) == nF)
   {
     GridScale scale;
-    mean_pub_.publish(toDisplayGrid(world_, mean, "mean", "dBm", frame_id_, stamp, display_z_, scale));
-    mean_scale_pub_.publish(scale);
+    nav_msgs::OccupancyGrid grid = toDisplayGrid(world_, mean, "mean", "dBm", frame_id_, stamp, display_z_, scale);
+    out->mean.emplace(std::move(grid), scale);
   }
   if (static_cast<std::size_t>(variance.size()) == nF)
   {
     GridScale scale;
     const Eigen::VectorXd sd = variance.array().max(0.0).sqrt().matrix();
-    stddev_pub_.publish(toDisplayGrid(world_, sd, "stddev", "dB", frame_id_, stamp, display_z_, scale));
-    stddev_scale_pub_.publish(scale);
+    nav_msgs::OccupancyGrid grid = toDisplayGrid(world_, sd, "stddev", "dB", frame_id_, stamp, display_z_, scale);
+    out->stddev.emplace(std::move(grid), scale);
   }
 
   const localization::Estimates& e = L.estimates();
@@ -378,28 +489,158 @@ void GpMapperNode::publishOutputs()
     return p;
   };
   if (e.sme.valid)
-    estimate_pub_.publish(point(e.sme));
+    out->sme = point(e.sme);
   if (e.boe.valid)
-    estimate_boe_pub_.publish(point(e.boe));
+    out->boe = point(e.boe);
   if (e.theta.valid)
-    estimate_theta_pub_.publish(point(e.theta));
-  estimates_pub_.publish(toEstimateMsg(e, best_rss_, L.readings(), L.updates(), frame_id_, stamp));
-  markers_pub_.publish(estimateMarkers(world_, e, readings_, frame_id_, stamp, marker_params_));
+    out->theta = point(e.theta);
+  out->estimates = toEstimateMsg(e, best_rss_, L.readings(), L.updates(), frame_id_, stamp);
+  out->markers = estimateMarkers(world_, e, readings_, frame_id_, stamp, marker_params_);
+  return out;
+}
+
+void GpMapperNode::publishOutputs(const Outputs& out)
+{
+  // The planner link first: it is what the latency is about.
+  if (out.raw)
+  {
+    if (acquisition_callback_)
+      acquisition_callback_(out.raw);
+    acquisition_raw_pub_.publish(FloatGridConstPtr(out.raw));  // intra-process subscribers get the pointer
+  }
+  if (out.acquisition)
+  {
+    acquisition_pub_.publish(out.acquisition->first);
+    acquisition_scale_pub_.publish(out.acquisition->second);
+  }
+  if (out.mean)
+  {
+    mean_pub_.publish(out.mean->first);
+    mean_scale_pub_.publish(out.mean->second);
+  }
+  if (out.stddev)
+  {
+    stddev_pub_.publish(out.stddev->first);
+    stddev_scale_pub_.publish(out.stddev->second);
+  }
+  if (out.sme)
+    estimate_pub_.publish(*out.sme);
+  if (out.boe)
+    estimate_boe_pub_.publish(*out.boe);
+  if (out.theta)
+    estimate_theta_pub_.publish(*out.theta);
+  estimates_pub_.publish(out.estimates);
+  markers_pub_.publish(out.markers);
+}
+
+void GpMapperNode::postOutputs(std::shared_ptr<Outputs> out)
+{
+  // Published on a ROS thread (roscpp's publish() is thread-safe, but the single-process planner's callback and its
+  // timers share one thread and are not). One callback per update: the ROS thread publishes them in order.
+  auto callback = boost::make_shared<FunctionCallback>([this, out] {
+    if (out)
+      publishOutputs(*out);
+    publishStatus();
+  });
+  nh_.getCallbackQueue()->addCallback(callback, reinterpret_cast<std::uint64_t>(this));
+}
+
+MapperStatus GpMapperNode::status() const
+{
+  std::lock_guard<std::mutex> lock(queue_mutex_);
+  MapperStatus s = status_;
+  s.p95_update_ms = update_ms_.percentile(0.95);
+  s.max_update_ms = update_ms_.max();
+  s.update_window = static_cast<std::uint32_t>(update_ms_.size());
+  return s;
 }
 
 void GpMapperNode::publishStatus()
 {
-  const localization::JammerLocalizer& L = *localizer_;
-  status_.header.stamp = ros::Time::now();
-  status_.header.frame_id = frame_id_;
-  status_.accepted = static_cast<std::uint32_t>(L.readingCounters().accepted);
-  status_.outside_feasible = static_cast<std::uint32_t>(L.readingCounters().outside_feasible);
-  status_.readings = static_cast<std::uint32_t>(L.readings());
-  status_.pending = static_cast<std::uint32_t>(pending_);
-  status_.updates = static_cast<std::uint32_t>(L.updates());
-  status_.refits = static_cast<std::uint32_t>(L.refits());
-  status_.fit_failures = static_cast<std::uint32_t>(L.fitFailures());
-  status_pub_.publish(status_);
+  MapperStatus s = status();
+  s.header.stamp = ros::Time::now();
+  s.header.frame_id = frame_id_;
+  status_pub_.publish(s);
+}
+
+std::size_t GpMapperNode::batchDue(Clock::time_point now, Clock::time_point& next_check) const
+{
+  next_check = Clock::time_point::max();
+  const std::size_t queued = queue_.size();
+  if (queued == 0 || stop_)
+    return 0;
+  const long in_model = static_cast<long>(status_.readings);
+  if (in_model + static_cast<long>(queued) < min_readings_)
+    return 0;  // the first update waits for min_readings, however long
+  // The first update takes what min_readings needs; then min_batch (batching: fixed) or everything queued.
+  const std::size_t need =
+      static_cast<std::size_t>(std::max<long>(min_batch_, static_cast<long>(min_readings_) - in_model));
+  if (queued >= need)
+    return fixed_batches_ ? need : queued;
+  const Clock::time_point deadline =
+      queue_.front().since + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(max_wait_s_));
+  if (now >= deadline)
+    return queued;  // a partial batch is not kept waiting forever
+  next_check = deadline;
+  return 0;
+}
+
+void GpMapperNode::workerLoop()
+{
+  std::unique_lock<std::mutex> queue(queue_mutex_);
+  while (!stop_)
+  {
+    Clock::time_point next_check;
+    if (batchDue(Clock::now(), next_check) == 0)
+    {
+      if (next_check == Clock::time_point::max())
+        queue_cv_.wait(queue);
+      else
+        queue_cv_.wait_until(queue, next_check);
+      continue;
+    }
+    queue.unlock();
+    std::shared_ptr<Outputs> out;
+    {
+      std::lock_guard<std::mutex> model(model_mutex_);  // lock order: model, then queue
+      const Clock::time_point t0 = Clock::now();
+      std::vector<Queued> batch;
+      {
+        std::lock_guard<std::mutex> relock(queue_mutex_);
+        // A service may have reset the model or replayed a file meanwhile: decide again.
+        const std::size_t n = batchDue(Clock::now(), next_check);
+        batch.assign(std::make_move_iterator(queue_.begin()),
+                     std::make_move_iterator(queue_.begin() + static_cast<std::ptrdiff_t>(n)));
+        queue_.erase(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(n));
+        status_.queued = static_cast<std::uint32_t>(queue_.size());
+        if (n > 0)
+        {
+          // Readings of the next batch may be logged already: the mark says how many readings this update takes.
+          LogEvent mark{LogEvent::Type::kUpdate, {}};
+          mark.count = static_cast<long>(n);
+          events_.push_back(mark);
+          log_.append(mark);
+        }
+      }
+      if (!batch.empty())
+      {
+        addToModel(batch);
+        const bool updated = timedIngest();
+        if (updated)
+          out = buildOutputs();
+        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        std::lock_guard<std::mutex> relock(queue_mutex_);
+        if (updated)
+        {
+          status_.last_update_ms = ms;
+          status_.last_update_time = ros::Time::now();
+          update_ms_.add(ms);
+        }
+      }
+    }
+    postOutputs(out);  // null after a failed update: the status shows it
+    queue.lock();
+  }
 }
 
 void GpMapperNode::replay(const std::string& path, bool log_events)
@@ -407,30 +648,50 @@ void GpMapperNode::replay(const std::string& path, bool log_events)
   const LogContents contents = ReadingLog::read(path);
   const std::vector<LogEvent> events = ReadingLog::sinceLastReset(contents.events);
   resetModel();
-  long rejected = 0;
+  // Readings wait in `waiting` until an update mark takes them (the oldest first, as many as the mark says); the
+  // ones no mark took were not ingested when the file was written: they go to the worker's queue.
+  long rejected = 0, failed = 0;
+  std::deque<Queued> waiting;
   for (const LogEvent& e : events)
   {
     if (e.type == LogEvent::Type::kReading)
     {
-      if (localizer_->addReading(e.reading) != localization::ReadingStatus::kAccepted)
+      if (world::checkReading(e.reading, world_.geometry()) != world::ReadingValidity::kValid)
       {
         ++rejected;  // a file written by gp_mapper holds accepted readings only; count hand-edited ones
         continue;
       }
-      queue(e.reading, log_events);
+      recordReading(e.reading, log_events);
+      waiting.push_back(Queued{e.reading, ros::Time::now(), Clock::now()});
     }
     else if (e.type == LogEvent::Type::kUpdate)
     {
-      if (ingest() && log_events)
+      events_.push_back(e);
+      if (log_events)
         log_.append(e);
+      const std::size_t n =
+          e.count < 0 ? waiting.size() : std::min(waiting.size(), static_cast<std::size_t>(e.count));
+      addToModel(std::vector<Queued>(waiting.begin(), waiting.begin() + static_cast<std::ptrdiff_t>(n)));
+      waiting.erase(waiting.begin(), waiting.begin() + static_cast<std::ptrdiff_t>(n));
+      try
+      {
+        ingest();
+      }
+      catch (const std::exception&)
+      {
+        ++failed;  // the same failure as when the file was written: its readings wait for the next update
+      }
     }
   }
-  newest_stamp_ = ros::Time::now();
+  queue_.insert(queue_.end(), waiting.begin(), waiting.end());
+  syncModelCounters();
   std::ostringstream msg;
   msg << pnh_.getNamespace() << ": resumed from " << path << ": " << localizer_->readings() << " readings in "
-      << localizer_->updates() << " updates, " << pending_ << " pending";
+      << localizer_->updates() << " updates, " << queue_.size() << " queued";
   if (rejected > 0)
     msg << ", " << rejected << " invalid readings skipped";
+  if (failed > 0)
+    msg << ", " << failed << " updates failed";
   const auto it = contents.state.find("hyperparameters");
   if (it != contents.state.end())
   {
@@ -468,29 +729,80 @@ std::map<std::string, std::string> GpMapperNode::stateOf() const
   return s;
 }
 
-void GpMapperNode::flushTimerCallback(const ros::TimerEvent&)
-{
-  // A partial batch is not kept waiting forever.
-  if (pending_ > 0 && static_cast<long>(readings_.size()) >= min_readings_ &&
-      (ros::Time::now() - pending_since_).toSec() >= max_wait_s_)
-    updateAndPublish();
-}
-
 void GpMapperNode::statusTimerCallback(const ros::TimerEvent&)
 {
+  const std::uint32_t rss = residentKb();
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    status_.rss_kb = rss;
+  }
   publishStatus();
+  diagnostics_->force_update();
+}
+
+void GpMapperNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
+{
+  using diagnostic_msgs::DiagnosticStatus;
+  const MapperStatus s = status();
+  bool threw = false;
+  int streak = 0;
+  std::string error;
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    threw = last_update_threw_;
+    streak = fit_failure_streak_;
+    error = last_error_;
+  }
+  stat.summary(DiagnosticStatus::OK, "ok");
+  if (static_cast<int>(s.queued) > diag_queue_warn_)
+    stat.mergeSummaryf(DiagnosticStatus::WARN, "behind: %u readings queued (diag_queue_warn %d)", s.queued,
+                       diag_queue_warn_);
+  if (s.updates > 0 && s.last_update_ms > 1000.0 * diag_update_warn_s_)
+    stat.mergeSummaryf(DiagnosticStatus::WARN, "slow update: %.0f ms (diag_update_warn %.3g s)", s.last_update_ms,
+                       diag_update_warn_s_);
+  if (log_readings_ && s.logged < s.accepted)
+    stat.mergeSummaryf(DiagnosticStatus::WARN, "reading log: %u of %u accepted readings not written",
+                       s.accepted - s.logged, s.accepted);
+  if (streak >= diag_fit_failures_error_)
+    stat.mergeSummaryf(DiagnosticStatus::ERROR, "%d consecutive hyperparameter refits failed", streak);
+  if (threw)
+    stat.mergeSummary(DiagnosticStatus::ERROR, "the last update failed: " + error);
+  stat.add("received", s.received);
+  stat.add("accepted", s.accepted);
+  stat.add("rejected_nonfinite", s.rejected_nonfinite);
+  stat.add("rejected_off_map", s.rejected_off_map);
+  stat.add("rejected_transform", s.rejected_transform);
+  stat.add("logged", s.logged);
+  stat.add("queued", s.queued);
+  stat.add("in_model", s.readings);
+  stat.add("pending", s.pending);
+  stat.add("updates", s.updates);
+  stat.add("refits", s.refits);
+  stat.add("fit_failures", s.fit_failures);
+  stat.add("consecutive_fit_failures", streak);
+  stat.add("last_update_ms", s.last_update_ms);
+  stat.add("p95_update_ms", s.p95_update_ms);
+  stat.add("max_update_ms", s.max_update_ms);
+  stat.add("update_window", s.update_window);
+  stat.add("rss_kb", s.rss_kb);
+  stat.add("reading_log", s.reading_log);
 }
 
 bool GpMapperNode::resetService(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
 {
-  const long n = localizer_->readings() + pending_;
-  resetModel();
-  log_.append(LogEvent{LogEvent::Type::kReset, {}});
-  markers_pub_.publish(
-      estimateMarkers(world_, localizer_->estimates(), readings_, frame_id_, ros::Time::now(), marker_params_));
+  visualization_msgs::MarkerArray markers;
+  {
+    std::lock_guard<std::mutex> model(model_mutex_);
+    std::lock_guard<std::mutex> queue(queue_mutex_);
+    const long n = static_cast<long>(readings_.size() + queue_.size());
+    resetModel();
+    log_.append(LogEvent{LogEvent::Type::kReset, {}});
+    markers = estimateMarkers(world_, localizer_->estimates(), readings_, frame_id_, ros::Time::now(), marker_params_);
+    res.message = "model reset, " + std::to_string(n) + " readings dropped (they stay in the reading log)";
+  }
+  markers_pub_.publish(markers);
   publishStatus();
   res.success = true;
-  res.message = "model reset, " + std::to_string(n) + " readings dropped (they stay in the reading log)";
   ROS_INFO_STREAM(pnh_.getNamespace() << ": " << res.message);
   return true;
 }
@@ -500,10 +812,15 @@ bool GpMapperNode::saveService(Save::Request& req, Save::Response& res)
   res.path = req.path.empty() ? save_path_ : req.path;
   try
   {
+    std::lock_guard<std::mutex> model(model_mutex_);
+    std::lock_guard<std::mutex> queue(queue_mutex_);
     ReadingLog::write(res.path, events_, stateOf());
+    const auto n = std::count_if(events_.begin(), events_.end(),
+                                 [](const LogEvent& e) { return e.type == LogEvent::Type::kReading; });
     res.success = true;
-    res.readings = static_cast<std::uint32_t>(readings_.size());
-    res.message = "saved " + std::to_string(readings_.size()) + " readings and the model state";
+    res.readings = static_cast<std::uint32_t>(n);
+    res.message = "saved " + std::to_string(n) + " readings (" + std::to_string(queue_.size()) +
+                  " of them queued) and the model state";
   }
   catch (const std::exception& e)
   {
@@ -517,23 +834,32 @@ bool GpMapperNode::saveService(Save::Request& req, Save::Response& res)
 bool GpMapperNode::loadService(Save::Request& req, Save::Response& res)
 {
   res.path = req.path.empty() ? save_path_ : req.path;
+  std::shared_ptr<Outputs> out;
   try
   {
+    std::lock_guard<std::mutex> model(model_mutex_);
+    std::lock_guard<std::mutex> queue(queue_mutex_);
     log_.append(LogEvent{LogEvent::Type::kReset, {}});
     replay(res.path, true);
+    const std::uint32_t n = static_cast<std::uint32_t>(readings_.size() + queue_.size());
+    status_.received = status_.accepted = n;
+    status_.logged = log_.isOpen() ? n : 0;
     res.success = true;
-    res.readings = static_cast<std::uint32_t>(readings_.size());
-    res.message = "loaded " + std::to_string(readings_.size()) + " readings in " +
-                  std::to_string(localizer_->updates()) + " updates";
+    res.readings = n;
+    res.message = "loaded " + std::to_string(n) + " readings in " + std::to_string(localizer_->updates()) +
+                  " updates";
     if (localizer_->updates() > 0)
-      publishOutputs();
-    publishStatus();
+      out = buildOutputs();
   }
   catch (const std::exception& e)
   {
     res.success = false;
     res.message = e.what();
   }
+  queue_cv_.notify_one();  // replayed readings after the last update mark are queued
+  if (out)
+    publishOutputs(*out);
+  publishStatus();
   return true;
 }
 

@@ -85,7 +85,9 @@ std::vector<ParamSpec> buildTable()
   const std::vector<std::string> planners = planning::geometricPlannerNames();
   return {
       // --- Shared by several nodes: one description, one default ---
-      Spec("scenario", kGpMapper | kAucbPlanner | kMapPublisher | kFieldSimulator | kCrowdSimulator | kLatencyProbe,
+      Spec("scenario",
+           kGpMapper | kAucbPlanner | kMapPublisher | kFieldSimulator | kCrowdSimulator | kLatencyProbe |
+               kReadingStreamer,
            kString, "Scenario directory (containing scenario.yaml) or the YAML file itself; the launch files set it")
           .required(),
       Spec("frame_id", kGpMapper | kAucbPlanner | kMapPublisher, kString,
@@ -105,7 +107,8 @@ std::vector<ParamSpec> buildTable()
           .def(0.5)
           .atLeast(0.0)
           .unit("m"),
-      Spec("seed", kGpMapper | kAucbPlanner | kFieldSimulator | kCrowdSimulator | kLatencyProbe, kInt,
+      Spec("seed", kGpMapper | kAucbPlanner | kFieldSimulator | kCrowdSimulator | kLatencyProbe | kReadingStreamer,
+           kInt,
            "Seed of the node's random choices (gp_mapper: GP restarts and Thompson sampling; aucb_planner: rm/ris; "
            "simulators: noise and cells); same seed and inputs, same outputs")
           .def(1)
@@ -127,6 +130,36 @@ std::vector<ParamSpec> buildTable()
           .def(2.0)
           .above(0.0)
           .unit("s"),
+      Spec("batching", kGpMapper, kString,
+           "queued: an update ingests every reading queued since the last one (at least min_batch), so the node "
+           "never falls behind; fixed: exactly min_batch readings per update (the same readings give the same updates "
+           "whatever their timing, but the queue grows when readings come faster than updates)")
+          .def(std::string("queued"))
+          .oneOf({"queued", "fixed"}),
+      Spec("reading_queue_size", kGpMapper, kInt,
+           "Subscriber queue of readings: holds the readings that arrive while the callback thread is busy (a "
+           "service call, a tf2 wait)")
+          .def(10000)
+          .atLeast(1)
+          .unit("messages"),
+      Spec("timing_window", kGpMapper, kInt, "~status and /diagnostics report p95 and max update time over this many updates")
+          .def(100)
+          .atLeast(1)
+          .unit("updates"),
+      Spec("diag_queue_warn", kGpMapper, kInt,
+           "/diagnostics WARN when more accepted readings than this wait in the node's queue for an update")
+          .def(250)
+          .atLeast(1)
+          .unit("readings"),
+      Spec("diag_update_warn", kGpMapper, kDouble, "/diagnostics WARN when the last update took longer than this")
+          .def(1.0)
+          .above(0.0)
+          .unit("s"),
+      Spec("diag_fit_failures_error", kGpMapper, kInt,
+           "/diagnostics ERROR after this many consecutive hyperparameter refits failed (an update that throws is an "
+           "ERROR at once)")
+          .def(3)
+          .atLeast(1),
       Spec("log_readings", kGpMapper, kBool, "Append every accepted reading (and update/reset marks) to the reading log")
           .def(true),
       Spec("reading_log", kGpMapper, kString,
@@ -252,7 +285,7 @@ std::vector<ParamSpec> buildTable()
       // --- field_simulator ---
       Spec("map_frame", kFieldSimulator, kString,
            "Frame of the pose lookup and of the readings; absent = the scenario's frame_id (usually map)"),
-      Spec("base_frame", kFieldSimulator, kString, "Robot frame whose origin is the receiver position")
+      Spec("base_frame", kFieldSimulator | kReadingStreamer, kString, "Robot frame whose origin is the receiver position")
           .def(std::string("base_link")),
       Spec("rate", kFieldSimulator, kDouble, "Readings per second").def(1.0).above(0.0).unit("Hz"),
       Spec("noise_variance", kFieldSimulator, kDouble,
@@ -280,7 +313,7 @@ std::vector<ParamSpec> buildTable()
       Spec("start_x", kAgentSimulator, kDouble, "Start position in frame_id (put it on a street cell)").def(0.0).unit("m"),
       Spec("start_y", kAgentSimulator, kDouble, "Start position in frame_id").def(0.0).unit("m"),
       Spec("start_yaw", kAgentSimulator, kDouble, "Start heading").def(0.0).unit("rad"),
-      Spec("speed", kAgentSimulator, kDouble, "Driving speed").def(2.0).above(0.0).unit("m/s"),
+      Spec("speed", kAgentSimulator | kReadingStreamer, kDouble, "Driving speed").def(2.0).above(0.0).unit("m/s"),
       Spec("rate", kAgentSimulator, kDouble, "tf2 broadcast and motion update rate").def(20.0).above(0.0).unit("Hz"),
       Spec("dwell", kAgentSimulator, kDouble, "Pause at every measurement waypoint").def(0.0).atLeast(0.0).unit("s"),
 
@@ -291,7 +324,26 @@ std::vector<ParamSpec> buildTable()
       Spec("warmup", kLatencyProbe, kInt, "Readings sent before timing (D0)").def(35).atLeast(0),
       Spec("waypoints_topic", kLatencyProbe, kString, "The planner's waypoints topic")
           .def(std::string("aucb_planner/waypoints")),
-      Spec("status_topic", kLatencyProbe, kString, "gp_mapper's status topic").def(std::string("gp_mapper/status")),
+      Spec("status_topic", kLatencyProbe | kReadingStreamer, kString, "gp_mapper's status topic")
+          .def(std::string("gp_mapper/status")),
+
+      // --- reading_streamer (the soak harness) ---
+      Spec("rate", kReadingStreamer, kDouble, "Readings per second").def(50.0).above(0.0).unit("Hz"),
+      Spec("duration", kReadingStreamer, kDouble, "How long to stream").def(30.0).above(0.0).unit("s"),
+      Spec("use_tf", kReadingStreamer, kBool,
+           "Readings in base_frame at its origin with the pose broadcast on tf2 at each reading's stamp (false: "
+           "readings in the map frame, no tf2)")
+          .def(true),
+      Spec("tf_jitter", kReadingStreamer, kDouble,
+           "Standard deviation of Gaussian noise on every broadcast pose (use_tf), per axis")
+          .def(0.0)
+          .atLeast(0.0)
+          .unit("m"),
+      Spec("quiet_timeout", kReadingStreamer, kDouble,
+           "After streaming, wait at most this long for the mapper to ingest every queued reading")
+          .def(120.0)
+          .above(0.0)
+          .unit("s"),
   };
 }
 
@@ -345,6 +397,8 @@ const char* nodeName(unsigned node)
       return "crowd_simulator";
     case kLatencyProbe:
       return "latency_probe";
+    case kReadingStreamer:
+      return "reading_streamer";
   }
   return "unknown";
 }

@@ -311,7 +311,7 @@ TEST(GpMapper, ResetSaveLoadAndRestartGiveTheSameNextWaypoints)
     const std::string scenario = "_scenario:=" + fx->scenario;
     const std::string resume = "_resume_from:=" + save.response.path;
     execl(exe.c_str(), exe.c_str(), "__name:=gp_mapper_resumed", scenario.c_str(), resume.c_str(),
-          "_reading_log:=/tmp/ajl_test_gp_mapper_resumed.csv", "_min_batch:=1", "_min_readings:=3",
+          "_reading_log:=/tmp/ajl_test_gp_mapper_resumed.csv", "_min_batch:=1", "_min_readings:=3", "_batching:=fixed",
           static_cast<char*>(nullptr));
     _exit(127);
   }

@@ -25,7 +25,7 @@ using ajl::ParamValue;
 namespace
 {
 const unsigned kAllNodes[] = {ajl::kGpMapper,       ajl::kAucbPlanner,    ajl::kMapPublisher, ajl::kFieldSimulator,
-                              ajl::kAgentSimulator, ajl::kCrowdSimulator, ajl::kLatencyProbe};
+                              ajl::kAgentSimulator, ajl::kCrowdSimulator, ajl::kLatencyProbe, ajl::kReadingStreamer};
 const unsigned kConfiguredNodes[] = {ajl::kGpMapper, ajl::kAucbPlanner, ajl::kMapPublisher, ajl::kFieldSimulator,
                                      ajl::kAgentSimulator};
 

@@ -6,19 +6,28 @@
 #include <active_jammer_localization/MapperStatus.h>
 #include <active_jammer_localization/RssReading.h>
 #include <active_jammer_localization/Save.h>
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <chrono>
+#include <condition_variable>
+#include <deque>
 #include <functional>
+#include <limits>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "active_jammer_localization/localization/jammer_localizer.h"
 #include "active_jammer_localization/ros/localizer_conversions.h"
 #include "active_jammer_localization/ros/reading_log.h"
+#include "active_jammer_localization/ros/timing_window.h"
 #include "active_jammer_localization/world/world_model.h"
 
 namespace active_jammer_localization
@@ -27,59 +36,95 @@ namespace active_jammer_localization
  * @brief The GP node: a thin ROS wrapper that holds a localization::JammerLocalizer (composition, like
  *        robot_localization's RosFilter).
  *
- * Subscribes `readings` (RssReading; positions in another frame are transformed into the map frame with tf2),
- * rejects NaN/off-map/untransformable readings with a throttled warning (counted in `~status`), appends every
- * accepted reading to an append-only log, and after every batch of readings updates the model and publishes:
- * `~mean`, `~stddev`, `~acquisition` (nav_msgs/OccupancyGrid 0..100, scale on `~<layer>_scale`),
- * `~acquisition_raw` (FloatGrid, full precision, for aucb_planner), `~estimate` (PointStamped, SME),
- * `~estimate_boe`, `~estimate_theta`, `~estimates` (JammerEstimate), `~markers` (MarkerArray), `~status`.
- * Services `~reset` (std_srvs/Trigger), `~save` (Save), `~load` (Save: reset, then replay a save/log file).
- * All parameters come from the private handle; config/gp_mapper.yaml documents them.
+ * Subscribes `readings` (RssReading; positions in another frame are transformed into the map frame with tf2).
+ * The reading callback only checks a reading (frame/tf2, finite, on the map: rejected ones get a throttled warning
+ * and a counter in `~status`), appends it to the append-only reading log and queues it; it never waits for the model.
+ * A worker thread takes every reading queued since its last update (`batching: queued`, or min_batch of them with
+ * `batching: fixed`) and runs addReading() + update() + acquire() on the localizer, then builds the output messages.
+ * They are published on a ROS thread (a callback on the node's callback queue): `~mean`, `~stddev`, `~acquisition`
+ * (nav_msgs/OccupancyGrid 0..100, scale on `~<layer>_scale`), `~acquisition_raw` (FloatGrid, full precision, for
+ * aucb_planner), `~estimate` (PointStamped, SME), `~estimate_boe`, `~estimate_theta`, `~estimates` (JammerEstimate),
+ * `~markers` (MarkerArray); `~status` (MapperStatus) and `/diagnostics` report the counters and update times.
+ * Services `~reset` (std_srvs/Trigger), `~save` (Save), `~load` (Save: reset, then replay a save/log file) wait for a
+ * running update. All parameters come from the private handle; config/gp_mapper.yaml documents them.
  */
 class GpMapperNode
 {
 public:
-  /** @brief Receives every new acquisition grid (the single-process link to aucb_planner, no serialisation). */
+  /** @brief Receives every new acquisition grid (the single-process link to aucb_planner, no serialisation); called
+   *         on a ROS callback thread, never on the worker. */
   using AcquisitionCallback = std::function<void(const FloatGridConstPtr&)>;
 
   /**
-   * @param[in] nh public handle (topic `readings`)
+   * @param[in] nh public handle (topic `readings`; its callback queue runs the publishing)
    * @param[in] pnh private handle (parameters, outputs, services)
    * @param[in] tf shared tf2 buffer (single-process executable); null = own buffer and listener
    */
   GpMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh, std::shared_ptr<tf2_ros::Buffer> tf = nullptr);
+  /** @brief Stops the worker (after its running update) and drops unpublished outputs. */
+  ~GpMapperNode();
+  GpMapperNode(const GpMapperNode&) = delete;
+  GpMapperNode& operator=(const GpMapperNode&) = delete;
 
-  /** @brief Read parameters, load the scenario, resume from a file when asked, advertise, subscribe.
-   *  @return false (logged) on any error */
+  /** @brief Read parameters, load the scenario, resume from a file when asked, advertise, subscribe, start the
+   *         worker. @return false (logged) on any error */
   bool initialize();
 
   void setAcquisitionCallback(AcquisitionCallback callback) { acquisition_callback_ = std::move(callback); }
 
-  /** @brief Convert, check, log and queue one reading; updates the model when a batch is complete. */
+  /** @brief Convert, check, log and queue one reading (the worker is woken; no model work here). */
   void readingCallback(const RssReadingConstPtr& msg);
 
-  const MapperStatus& status() const { return status_; }
+  /** @brief A consistent copy of the counters (what `~status` publishes). */
+  MapperStatus status() const;
   const world::WorldModel& world() const { return world_; }
 
 private:
+  /** @brief An accepted reading waiting for the worker. */
+  struct Queued
+  {
+    world::Reading reading;
+    ros::Time stamp;                              // the reading's stamp (receipt time when it had none)
+    std::chrono::steady_clock::time_point since;  // when it was queued (max_wait)
+  };
+  /** @brief The messages of one update, built by the worker, published on a ROS thread. */
+  struct Outputs;
+
   bool loadParams();
   /** @brief Reading position in the map frame. @return false (why set) when no transform is available */
   bool toMapFrame(const RssReading& msg, double& x, double& y, std::string& why) const;
-  /** @brief Queue an accepted reading (and log it when log = true). */
-  void queue(const world::Reading& reading, bool log);
-  /** @brief update() + acquire() of the localizer; returns false when nothing was queued. */
+  /** @brief Remember an accepted reading: events (save), the reading log. Requires queue_mutex_. @return logged */
+  bool recordReading(const world::Reading& reading, bool log);
+  /** @brief addReading() of a batch into the model (readings_, best_rss_). Requires model_mutex_. */
+  void addToModel(const std::vector<Queued>& batch);
+  /** @brief update() + acquire() of the localizer; returns false when nothing was pending. Requires model_mutex_.
+   *  @throw what the localizer throws */
   bool ingest();
-  /** @brief ingest(), log the update mark, publish everything. */
-  void updateAndPublish();
-  void publishOutputs();
+  /** @brief ingest() with timing and counters; never throws (a failure is logged and counted). Requires
+   *         model_mutex_. @return whether the model changed */
+  bool timedIngest();
+  /** @brief The output messages of the current model. Requires model_mutex_. */
+  std::shared_ptr<Outputs> buildOutputs() const;
+  /** @brief Publish outputs (a ROS thread). */
+  void publishOutputs(const Outputs& out);
+  /** @brief Hand outputs to the node's callback queue (called by the worker). */
+  void postOutputs(std::shared_ptr<Outputs> out);
+  /** @brief Copy the localizer's counters into the status. Requires model_mutex_ and queue_mutex_. */
+  void syncModelCounters();
   void publishStatus();
-  /** @brief A fresh localizer (same parameters and seed): clears the model. */
+  /** @brief How many queued readings the next update takes now (0 = none is due); next_check = when to look again.
+   *  Requires queue_mutex_. */
+  std::size_t batchDue(std::chrono::steady_clock::time_point now, std::chrono::steady_clock::time_point& next_check) const;
+  void workerLoop();
+  /** @brief A fresh localizer (same parameters and seed): clears the model, the queue and the counters. Requires
+   *         model_mutex_ and queue_mutex_. */
   void resetModel();
-  /** @brief Replay the events of a log or save file (after its last reset). @throw std::runtime_error */
+  /** @brief Replay the events of a log or save file (after its last reset); readings after its last update mark are
+   *         queued for the worker. Requires model_mutex_ and queue_mutex_. @throw std::runtime_error */
   void replay(const std::string& path, bool log_events);
   std::map<std::string, std::string> stateOf() const;
-  void flushTimerCallback(const ros::TimerEvent&);
   void statusTimerCallback(const ros::TimerEvent&);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
   bool resetService(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   bool saveService(Save::Request& req, Save::Response& res);
   bool loadService(Save::Request& req, Save::Response& res);
@@ -97,6 +142,12 @@ private:
   int min_batch_ = 0;
   int min_readings_ = 0;
   double max_wait_s_ = 0.0;
+  bool fixed_batches_ = false;          // batching: fixed
+  int reading_queue_size_ = 0;
+  int timing_window_ = 0;              // kept in update_ms_
+  int diag_queue_warn_ = 0;
+  double diag_update_warn_s_ = 0.0;
+  int diag_fit_failures_error_ = 0;
   bool log_readings_ = false;
   std::string reading_log_path_;
   std::string resume_from_;             // empty: start empty
@@ -107,17 +158,34 @@ private:
   world::WorldParams world_params_;
 
   world::WorldModel world_;
+
+  // Lock order: model_mutex_ before queue_mutex_. The reading callback takes queue_mutex_ only (briefly), so it never
+  // waits for an update; the worker holds model_mutex_ during an update, the services hold both.
+  mutable std::mutex model_mutex_;
+  // --- guarded by model_mutex_ ---
   std::unique_ptr<localization::JammerLocalizer> localizer_;
-  ReadingLog log_;
-  std::vector<LogEvent> events_;        // since the last reset: what save writes
-  std::vector<world::Reading> readings_;  // accepted readings, map frame
-  int pending_ = 0;
-  ros::Time pending_since_;
-  ros::Time newest_stamp_;              // newest reading stamp of the pending batch
+  std::vector<world::Reading> readings_;  // readings in the model, map frame (markers)
+  ros::Time newest_stamp_;                // newest reading stamp in the model
   double best_rss_ = -std::numeric_limits<double>::infinity();
   localization::AcquireResult last_acquire_;
+  long in_model_since_update_ = 0;        // readings added to the model since the last successful update
+
+  mutable std::mutex queue_mutex_;
+  std::condition_variable queue_cv_;
+  // --- guarded by queue_mutex_ ---
+  std::deque<Queued> queue_;
+  std::vector<LogEvent> events_;          // since the last reset: what save writes (reading and update marks)
+  ReadingLog log_;
+  MapperStatus status_;                   // counters; the model's are copied in after each update
+  TimingWindow update_ms_;                // the last timing_window update times [ms]
+  int fit_failure_streak_ = 0;            // consecutive refits that failed
+  bool last_update_threw_ = false;
+  std::string last_error_;
+  bool stop_ = false;
+
+  std::thread worker_;
   AcquisitionCallback acquisition_callback_;
-  MapperStatus status_;
+  std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
 
   ros::Subscriber reading_sub_;
   ros::Publisher mean_pub_, stddev_pub_, acquisition_pub_;
@@ -125,7 +193,7 @@ private:
   ros::Publisher acquisition_raw_pub_, estimate_pub_, estimate_boe_pub_, estimate_theta_pub_, estimates_pub_;
   ros::Publisher markers_pub_, status_pub_;
   ros::ServiceServer reset_srv_, save_srv_, load_srv_;
-  ros::Timer flush_timer_, status_timer_;
+  ros::Timer status_timer_;
 };
 
 }  // namespace active_jammer_localization

@@ -21,6 +21,7 @@ enum NodeFlag : unsigned
   kAgentSimulator = 1u << 4,
   kCrowdSimulator = 1u << 5,
   kLatencyProbe = 1u << 6,
+  kReadingStreamer = 1u << 7,
 };
 
 /** @brief The node name of one NodeFlag ("gp_mapper", ...; its config file is config/<name>.yaml when it has one). */
