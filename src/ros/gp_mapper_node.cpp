@@ -536,10 +536,26 @@ void GpMapperNode::publishOutputs(const Outputs& out)
 void GpMapperNode::postOutputs(std::shared_ptr<Outputs> out)
 {
   // Published on a ROS thread (roscpp's publish() is thread-safe, but the single-process planner's callback and its
-  // timers share one thread and are not). One callback per update: the ROS thread publishes them in order.
-  auto callback = boost::make_shared<FunctionCallback>([this, out] {
+  // timers share one thread and are not). Only the newest outputs wait: when the ROS thread is busy, older maps are
+  // superseded instead of piling up.
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
     if (out)
-      publishOutputs(*out);
+      unpublished_ = std::move(out);
+    if (publish_posted_)
+      return;
+    publish_posted_ = true;
+  }
+  auto callback = boost::make_shared<FunctionCallback>([this] {
+    std::shared_ptr<Outputs> newest;
+    {
+      std::lock_guard<std::mutex> lock(queue_mutex_);
+      newest = std::move(unpublished_);
+      unpublished_.reset();
+      publish_posted_ = false;
+    }
+    if (newest)
+      publishOutputs(*newest);
     publishStatus();
   });
   nh_.getCallbackQueue()->addCallback(callback, reinterpret_cast<std::uint64_t>(this));
@@ -626,8 +642,15 @@ void GpMapperNode::workerLoop()
       {
         addToModel(batch);
         const bool updated = timedIngest();
-        if (updated)
-          out = buildOutputs();
+        try
+        {
+          if (updated)
+            out = buildOutputs();
+        }
+        catch (const std::exception& e)
+        {
+          ROS_ERROR_STREAM_THROTTLE(5.0, pnh_.getNamespace() << ": cannot build the output messages: " << e.what());
+        }
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         std::lock_guard<std::mutex> relock(queue_mutex_);
         if (updated)

@@ -107,7 +107,8 @@ private:
   std::shared_ptr<Outputs> buildOutputs() const;
   /** @brief Publish outputs (a ROS thread). */
   void publishOutputs(const Outputs& out);
-  /** @brief Hand outputs to the node's callback queue (called by the worker). */
+  /** @brief Hand outputs (null: status only) to the node's callback queue (called by the worker); at most one
+   *         publishing callback waits, with the newest outputs. */
   void postOutputs(std::shared_ptr<Outputs> out);
   /** @brief Copy the localizer's counters into the status. Requires model_mutex_ and queue_mutex_. */
   void syncModelCounters();
@@ -182,6 +183,8 @@ private:
   bool last_update_threw_ = false;
   std::string last_error_;
   bool stop_ = false;
+  std::shared_ptr<Outputs> unpublished_;  // the newest outputs no ROS thread published yet
+  bool publish_posted_ = false;           // a publishing callback is on the callback queue
 
   std::thread worker_;
   AcquisitionCallback acquisition_callback_;
