@@ -10,6 +10,7 @@
   <arg name="tf_jitter" default="0.05" doc="noise on the broadcast pose [m]"/>
   <arg name="speed" default="2.0" doc="robot speed along the walk [m/s]"/>
   <arg name="seed" default="1"/>
+  <arg name="quiet_timeout" default="120.0" doc="after streaming, wait at most this long for the mapper to catch up [s]"/>
   <arg name="single_process" default="false"/>
   <arg name="reading_log" default="/tmp/ajl_soak_readings.csv"/>
   <arg name="prefix" value="$(eval '/jammer_localizer' if single_process else '')"/>
@@ -29,6 +30,7 @@
     <param name="tf_jitter" value="$(arg tf_jitter)"/>
     <param name="speed" value="$(arg speed)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="quiet_timeout" value="$(arg quiet_timeout)"/>
     <param name="status_topic" value="$(arg prefix)/gp_mapper/status"/>
     <remap from="readings" to="rss"/>
   </node>
