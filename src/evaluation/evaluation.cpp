@@ -152,13 +152,16 @@ void runEvaluation(const EvalOptions& options, std::ostream& log)
                           std::to_string(options.trials) + " trials)");
   log << "ajl_eval: " << tasks.size() << " trials x " << iterations << " iterations, profile " << options.profile
       << ", " << options.jobs << " job(s)";
+  if (options.sensing.mode != SensingMode::kWaypoints || options.sensing.noise.model != field::NoiseModel::kIid)
+    log << ", sensing " << sensingModeName(options.sensing.mode) << ", noise "
+        << field::noiseModelName(options.sensing.noise.model);
   if (options.shard_count > 1)
     log << ", shard " << options.shard_index << "/" << options.shard_count;
   log << "\n";
 
   std::vector<TrialRunner> runners;
   for (const auto& s : scenarios)
-    runners.emplace_back(*s, options.params, options.seed, iterations);
+    runners.emplace_back(*s, options.params, options.seed, iterations, options.sensing);
   std::vector<std::vector<IterationRow>> results(tasks.size());
   ProgressBar progress(log, tasks.size(), options.progress, isatty(STDERR_FILENO) != 0);
   const auto start = Clock::now();

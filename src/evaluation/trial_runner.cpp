@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <random>
 
 #include "active_jammer_localization/evaluation/metrics.h"
 #include "active_jammer_localization/localization/jammer_localizer.h"
@@ -44,9 +45,10 @@ std::mt19937 trialStream(std::uint64_t trial_seed, TrialStream stream)
 }
 
 TrialRunner::TrialRunner(const EvalScenario& scenario, const localization::LocalizerParams& params,
-                         std::uint64_t run_seed, int iterations)
-  : scenario_(scenario), params_(params), run_seed_(run_seed), iterations_(iterations)
+                         std::uint64_t run_seed, int iterations, const Sensing& sensing)
+  : scenario_(scenario), params_(params), run_seed_(run_seed), iterations_(iterations), sensing_(sensing)
 {
+  field::ReceiverNoise(sensing_.noise, std::mt19937(), std::mt19937());  // range checks of the noise settings
 }
 
 std::vector<IterationRow> TrialRunner::run(const TrialTask& task) const
@@ -85,17 +87,70 @@ std::vector<IterationRow> TrialRunner::run(const TrialTask& task) const
   p.strategy = task.method;
   p.kappa = task.kappa;
   p.iterations = iterations_;
-  if (sim.params().noise_variance > 0.0)  // the localizer's nominal noise is the simulator's
+  const field::ReceiverNoiseParams& np = sensing_.noise;
+  const bool ar1 = np.model == field::NoiseModel::kAr1;
+  if (ar1)  // the localizer's nominal noise is the receiver's marginal one
+    p.noise_variance_db2 = np.sigma_db * np.sigma_db;
+  else if (sim.params().noise_variance > 0.0)  // the localizer's nominal noise is the simulator's
     p.noise_variance_db2 = sim.params().noise_variance;
   p.seed = static_cast<unsigned>(splitmix64(seed + 7) & 0xffffffffu);
   localization::JammerLocalizer loc(scenario_.world, p, start);
+  field::ReceiverNoise receiver(np, trialStream(seed, TrialStream::kReceiver),
+                                trialStream(seed, TrialStream::kOutliers));
 
-  auto measure = [&](const world::Cell& c, int iteration) {
-    world::Reading r = sim.readCell(c, noise_rng);
+  // A reading at (x, y) with the value of free cell c. D0 (crowdsourced: other receivers) keeps i.i.d. noise; the
+  // agent's own receiver gets the noise model (and the outliers).
+  auto readAt = [&](double x, double y, const world::Cell& c, int iteration, bool agent) {
+    world::Reading r;
+    if (!ar1)
+      r = sim.readCell(c, noise_rng);  // the paper's draw, unchanged
+    else
+    {
+      const double expected = sim.expected(c);
+      r.rss_dbm = agent ? expected + receiver.next()
+                        : expected + np.sigma_db * std::normal_distribution<double>(0.0, 1.0)(noise_rng);
+    }
+    if (agent)
+      r.rss_dbm = receiver.outlier(r.rss_dbm);
+    r.x = x;
+    r.y = y;
     // The simulated receiver reports no variance: the localizer takes its nominal noise, the simulator's.
     r.variance = std::numeric_limits<double>::quiet_NaN();
     r.time = iteration;
     loc.addReading(r);
+  };
+  const world::GridGeometry& g = scenario_.world.geometry();
+  auto measure = [&](const world::Cell& c, int iteration, bool agent) {
+    readAt(g.centerX(c.i), g.centerY(c.j), c, iteration, agent);
+  };
+  // Path sensing: a reading every reading_spacing_m along the driven polyline of cell centres (the distance since
+  // the last reading carries over between iterations), or one per cell step. RIS does not drive.
+  const bool path_sensing = sensing_.mode == SensingMode::kPath && task.method != "ris";
+  const double spacing = sensing_.reading_spacing_m;
+  double since_reading = 0.0;
+  auto sensePath = [&](const std::vector<world::Cell>& path, int iteration) {
+    for (std::size_t i = 1; i < path.size(); ++i)
+    {
+      const world::Cell& a = path[i - 1];
+      const world::Cell& b = path[i];
+      if (spacing <= 0.0)
+      {
+        measure(b, iteration, true);
+        continue;
+      }
+      const double ax = g.centerX(a.i), ay = g.centerY(a.j), bx = g.centerX(b.i), by = g.centerY(b.j);
+      const double len = std::hypot(bx - ax, by - ay);
+      double at = spacing - since_reading;  // distance along this step of the next reading
+      for (; at <= len; at += spacing)
+      {
+        const double x = ax + (bx - ax) * at / len, y = ay + (by - ay) * at / len;
+        world::Cell c = g.cellAt(x, y);
+        if (!F.contains(c))  // on a corner between cells: the nearer end of the step
+          c = at < 0.5 * len ? a : b;
+        readAt(x, y, c, iteration, true);
+      }
+      since_reading = len - (at - spacing);
+    }
   };
 
   std::vector<IterationRow> rows;
@@ -123,12 +178,13 @@ std::vector<IterationRow> TrialRunner::run(const TrialTask& task) const
     r.posterior_ms = roundFixed(t.posterior_ms, 3);
     r.acquisition_ms = iteration == 0 ? 0.0 : roundFixed(t.acquisition_ms, 3);
     r.plan_ms = iteration == 0 ? 0.0 : roundFixed(t.plan_ms, 3);
+    r.fit_failures = loc.fitFailures();
     rows.push_back(r);
   };
 
   auto t0 = Clock::now();
   for (int k : d0)
-    measure(F.cell(static_cast<std::size_t>(k)), 0);
+    measure(F.cell(static_cast<std::size_t>(k)), 0, false);
   loc.update();
   record(0, msSince(t0), 0);
   for (int n = 1; n <= iterations_; ++n)
@@ -136,8 +192,11 @@ std::vector<IterationRow> TrialRunner::run(const TrialTask& task) const
     t0 = Clock::now();
     const localization::StepResult s = loc.plan();
     path_m += s.length_m;
-    for (const world::Cell& c : s.waypoints)
-      measure(c, n);
+    if (path_sensing)
+      sensePath(s.path, n);
+    else
+      for (const world::Cell& c : s.waypoints)
+        measure(c, n, true);
     loc.update();
     // exploit column: 0 = acquisition target, 1 = exploitation step, 2 = local exploitation step.
     record(n, msSince(t0), s.exploit ? 1 : (s.local ? 2 : 0));

@@ -9,7 +9,7 @@
 
 #include "active_jammer_localization/acquisition/make_acquisition.h"
 #include "active_jammer_localization/gp/constant_mean.h"
-#include "active_jammer_localization/gp/exact_gp_surrogate.h"
+#include "active_jammer_localization/gp/bounded_gp_surrogate.h"
 #include "active_jammer_localization/gp/floor_readings.h"
 #include "active_jammer_localization/gp/log_distance_mean.h"
 #include "active_jammer_localization/gp/two_scale_se_kernel.h"
@@ -33,6 +33,7 @@ gp::SurrogateParams surrogateParamsOf(const LocalizerParams& p, bool with_varian
 {
   gp::SurrogateParams s;
   s.refit = static_cast<const gp::RefitParams&>(p);  // the refit fields of LocalizerParams
+  s.bounds = static_cast<const gp::ModelBounds&>(p);  // and its size bounds
   s.fit.seed = p.seed * 2654435761u + 17u;
   s.with_variance = with_variance;
   s.capacity = p.initial_readings + p.readings_per_iteration * p.iterations + 8;
@@ -72,8 +73,8 @@ JammerLocalizer::JammerLocalizer(const world::WorldModel& world, const Localizer
   strategy_ = planning::makeSamplingStrategy(params_.strategy, strategyParamsOf(params_));
   if (strategy_->needsAcquisition())
     acquisition_ = acquisition::makeAcquisition(params_.acquisition, params_.kappa, params_.seed);
-  surrogate_ = std::make_unique<gp::ExactGpSurrogate>(makeRegressor(), features_,
-                                                      surrogateParamsOf(params_, strategy_->needsAcquisition()));
+  surrogate_ = std::make_unique<gp::BoundedGpSurrogate>(makeRegressor(), features_,
+                                                        surrogateParamsOf(params_, strategy_->needsAcquisition()));
   agent_ = F.indexOf(start);
   if (agent_ < 0)
     agent_ = F.nearestIndex(start);
@@ -120,7 +121,8 @@ void JammerLocalizer::setAgentCell(const world::Cell& cell)
 ReadingStatus JammerLocalizer::addReading(const world::Reading& r)
 {
   const bool variance_ok = std::isnan(r.variance) || (std::isfinite(r.variance) && r.variance > 0.0);
-  if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.rss_dbm) || !variance_ok)
+  if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.rss_dbm) || std::abs(r.rss_dbm) > kMaxAbsDbm ||
+      !variance_ok)
   {
     ++counters_.rejected_nonfinite;
     return ReadingStatus::kRejectedNonFinite;
@@ -142,10 +144,37 @@ ReadingStatus JammerLocalizer::addReading(const world::Reading& r)
   return ReadingStatus::kAccepted;
 }
 
+void JammerLocalizer::gateOutliers()
+{
+  const gp::GpRegressor& gp = surrogate_->model();
+  if (params_.outlier_gate <= 0.0 || gp.size() == 0)
+    return;
+  const Eigen::Index b = static_cast<Eigen::Index>(pending_.size());
+  Eigen::MatrixXd Xb(b, 3);
+  for (Eigen::Index i = 0; i < b; ++i)
+    Xb.row(i) = pending_[static_cast<std::size_t>(i)].features;
+  Eigen::VectorXd mu, var;
+  gp.predict(Xb, mu, var);  // the posterior before this batch, at the readings' own positions
+  const double noise_db2 = gp.noiseVariance() * gp.scaling().scale * gp.scaling().scale;
+  const double nu = params_.outlier_dof;
+  for (Eigen::Index i = 0; i < b; ++i)
+  {
+    Pending& p = pending_[static_cast<std::size_t>(i)];
+    const double z = (p.y - mu[i]) / std::sqrt(var[i] + noise_db2 * p.scale);
+    if (!(std::abs(z) > params_.outlier_gate) || !(std::abs(p.y - mu[i]) > params_.outlier_gate_db))
+      continue;
+    // Capped: a reading 1000 sd off is as good as gone; an infinite scale would drop it from the model.
+    p.scale *= std::min((nu + z * z) / (nu + 1.0), 1e6);
+    p.gated = true;
+    ++counters_.gated;
+  }
+}
+
 bool JammerLocalizer::update()
 {
   if (pending_.empty())
     return false;
+  gateOutliers();
   const Eigen::Index b = static_cast<Eigen::Index>(pending_.size());
   Eigen::MatrixXd Xb(b, 3);
   Eigen::VectorXd yb(b), wb(b);
@@ -161,7 +190,7 @@ bool JammerLocalizer::update()
     const int k = F.indexOf(p.cell);
     if (k >= 0)
       ++visits_[k];
-    if (best_reading_ < 0 || p.y > y_all_[best_reading_])
+    if (!p.gated && (best_reading_ < 0 || p.y > y_all_[best_reading_]))
       best_reading_ = static_cast<int>(y_all_.size()) - 1;
   }
   pending_.clear();

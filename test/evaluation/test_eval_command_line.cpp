@@ -100,6 +100,28 @@ TEST(EvalCommandLine, SweepAndMerge)
   EXPECT_FALSE(merge.plots);
 }
 
+TEST(EvalCommandLine, SensingAndReceiverNoise)
+{
+  const EvalOptions d = parseEvalArgs({"--scenario", "x", "--out", "o"});
+  EXPECT_EQ(d.sensing.mode, SensingMode::kWaypoints);  // the paper's, and today's default
+  EXPECT_EQ(d.sensing.noise.model, field::NoiseModel::kIid);
+  EXPECT_DOUBLE_EQ(d.sensing.noise.outlier_rate, 0.0);
+  const EvalOptions o = parseEvalArgs({"--scenario", "x", "--out", "o", "--sensing", "path", "--reading-spacing",
+                                       "1.5", "--noise-model", "ar1", "--noise-sigma", "5", "--noise-rho", "0.8",
+                                       "--receiver-offset", "2", "--outlier-rate", "0.01", "--outlier-gate", "4",
+                                       "--exact-max-readings", "100", "--inducing-max", "50"});
+  EXPECT_EQ(o.sensing.mode, SensingMode::kPath);
+  EXPECT_DOUBLE_EQ(o.sensing.reading_spacing_m, 1.5);
+  EXPECT_EQ(o.sensing.noise.model, field::NoiseModel::kAr1);
+  EXPECT_DOUBLE_EQ(o.sensing.noise.sigma_db, 5.0);
+  EXPECT_DOUBLE_EQ(o.sensing.noise.rho, 0.8);
+  EXPECT_DOUBLE_EQ(o.sensing.noise.offset_sd_db, 2.0);
+  EXPECT_DOUBLE_EQ(o.sensing.noise.outlier_rate, 0.01);
+  EXPECT_DOUBLE_EQ(o.params.outlier_gate, 4.0);
+  EXPECT_EQ(o.params.exact_max_readings, 100);
+  EXPECT_EQ(o.params.inducing_max, 50);
+}
+
 TEST(EvalCommandLine, RejectionsNameTheFlag)
 {
   struct Case
@@ -125,6 +147,12 @@ TEST(EvalCommandLine, RejectionsNameTheFlag)
       {{"--exploit", "maybe"}, "--exploit"},
       {{"--connectivity", "6"}, "--connectivity must be 4 or 8"},
       {{"--noise-variance", "0"}, "--noise-variance must be finite and > 0"},
+      {{"--sensing", "drive"}, "--sensing"},
+      {{"--reading-spacing", "2"}, "--reading-spacing needs --sensing path"},
+      {{"--sensing", "path", "--reading-spacing", "0"}, "--reading-spacing must be finite and > 0"},
+      {{"--noise-model", "pink"}, "--noise-model"},
+      {{"--noise-rho", "1"}, "--noise-rho must be in (-1, 1)"},
+      {{"--outlier-rate", "1.5"}, "--outlier-rate"},
       {{"--acquisition", "greedy"}, "--acquisition"},
       {{"--mean", "quadratic"}, "--mean"},
       {{"--shard", "3/2"}, "--shard"},
@@ -163,7 +191,9 @@ TEST(EvalCommandLine, HelpListsEveryFlagWithItsDefault)
                            "--max-fit-iterations", "--warm-max-fit-iterations", "--exploit", "--exploit-radius",
                            "--local-every", "--local-radius", "--local-patience", "--region-beta", "--b0", "--bn",
                            "--delta", "--lambda-len", "--lambda-info", "--noise-variance", "--acquisition",
-                           "--connectivity"})
+                           "--connectivity", "--sensing", "--reading-spacing", "--noise-model", "--noise-sigma",
+                           "--noise-rho", "--receiver-offset", "--outlier-rate", "--outlier-gate",
+                           "--exact-max-readings", "--inducing-max", "--lml-max-cells"})
     EXPECT_NE(help.find(std::string(flag) + " "), std::string::npos) << flag;
   EXPECT_NE(help.find("(=100)"), std::string::npos);  // --trials' default
   EXPECT_NE(help.find("(=aucb,aucb_inf,rm,ris)"), std::string::npos);

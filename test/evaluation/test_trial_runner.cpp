@@ -84,3 +84,58 @@ TEST(TrialRunner, EveryMethodOfATrialGetsTheSameD0AndNoise)
   EXPECT_EQ(aucb.n_samples, ris.n_samples);
   EXPECT_NE(aucb.boe_m + aucb.sme_m, other_trial.boe_m + other_trial.sme_m);
 }
+
+TEST(TrialRunner, PathSensingReadsAlongTheDrivenPath)
+{
+  // One reading per cell step (8-connected steps are 2 or 2.83 m on tiny_canyon), or one every 1 m: more readings
+  // than waypoints, growing with the distance driven; RIS does not drive and keeps b_n per iteration.
+  Sensing per_cell;
+  per_cell.mode = SensingMode::kPath;
+  Sensing per_metre = per_cell;
+  per_metre.reading_spacing_m = 1.0;
+  const localization::LocalizerParams p = localization::bestProfile();
+  const std::vector<IterationRow> wp = TrialRunner(tiny(), p, 4, 5).run(task("aucb", 1));
+  const std::vector<IterationRow> cell = TrialRunner(tiny(), p, 4, 5, per_cell).run(task("aucb", 1));
+  const std::vector<IterationRow> metre = TrialRunner(tiny(), p, 4, 5, per_metre).run(task("aucb", 1));
+  ASSERT_EQ(cell.size(), 6u);
+  ASSERT_EQ(metre.size(), 6u);
+  EXPECT_EQ(cell[0].n_samples, wp[0].n_samples);  // D0 is the same
+  EXPECT_GT(cell.back().n_samples, wp.back().n_samples);
+  const double res = tiny().world.geometry().resolution;
+  for (std::size_t n = 1; n < metre.size(); ++n)
+  {
+    const double driven = metre[n].path_m - metre[n - 1].path_m;
+    const long read = metre[n].n_samples - metre[n - 1].n_samples;
+    EXPECT_NEAR(static_cast<double>(read), driven, 1.0) << "iteration " << n;  // one per metre, carried over
+    const long steps = cell[n].n_samples - cell[n - 1].n_samples;
+    EXPECT_LE(static_cast<double>(steps), (cell[n].path_m - cell[n - 1].path_m) / res + 1e-9);
+  }
+  const std::vector<IterationRow> ris = TrialRunner(tiny(), p, 4, 3, per_cell).run(task("ris", 1));
+  EXPECT_EQ(ris.back().n_samples, 35 + 2 * 3);
+}
+
+TEST(TrialRunner, Ar1ReceiverNoiseIsSeededAndChangesOnlyTheAgentsReadings)
+{
+  Sensing ar1;
+  ar1.noise.model = field::NoiseModel::kAr1;
+  const localization::LocalizerParams p = localization::bestProfile();
+  const TrialRunner runner(tiny(), p, 6, 4, ar1);
+  const std::vector<IterationRow> a = runner.run(task("aucb", 0)), b = runner.run(task("aucb", 0));
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t n = 0; n < a.size(); ++n)
+  {
+    EXPECT_EQ(a[n].boe_m, b[n].boe_m);
+    EXPECT_EQ(a[n].sme_m, b[n].sme_m);
+  }
+  // The default Sensing is the paper's: waypoints, iid noise.
+  const std::vector<IterationRow> iid = TrialRunner(tiny(), p, 6, 4).run(task("aucb", 0));
+  const std::vector<IterationRow> same = TrialRunner(tiny(), p, 6, 4, Sensing()).run(task("aucb", 0));
+  for (std::size_t n = 0; n < iid.size(); ++n)
+  {
+    EXPECT_EQ(iid[n].boe_m, same[n].boe_m);
+    EXPECT_EQ(iid[n].n_samples, a[n].n_samples);
+  }
+  Sensing bad;
+  bad.noise.rho = 1.0;
+  EXPECT_THROW(TrialRunner(tiny(), p, 6, 4, bad), std::invalid_argument);
+}

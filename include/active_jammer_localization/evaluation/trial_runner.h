@@ -9,6 +9,7 @@
 
 #include "active_jammer_localization/evaluation/eval_scenario.h"
 #include "active_jammer_localization/evaluation/iteration_row.h"
+#include "active_jammer_localization/evaluation/sensing.h"
 #include "active_jammer_localization/localization/localizer_params.h"
 
 namespace active_jammer_localization
@@ -29,7 +30,9 @@ enum class TrialStream : unsigned
 {
   kStart = 1,  //!< the start cell
   kD0 = 2,     //!< the D0 cells
-  kNoise = 3   //!< the reading noise, in reading order
+  kNoise = 3,     //!< the reading noise, in reading order
+  kReceiver = 4,  //!< the agent receiver's correlated noise and offset (Sensing::noise, ar1)
+  kOutliers = 5   //!< the agent's injected outliers (Sensing::noise.outlier_rate)
 };
 
 /** @brief Seed of trial t of a run: a hash of (run seed, t). */
@@ -40,7 +43,8 @@ std::mt19937 trialStream(std::uint64_t trial_seed, TrialStream stream);
 
 /**
  * @brief Runs one trial of the BO loop on a scenario: D0 (b0 distinct cells uniform from F), then `iterations`
- *        times plan -> b_n readings at the waypoints -> update, with a row after D0 and after every iteration.
+ *        times plan -> readings (b_n at the waypoints, or along the driven path: Sensing) -> update, with a row
+ *        after D0 and after every iteration.
  *
  * The trial seed fixes the start cell, the D0 cells and the noise stream, so every method (and kappa) of a trial
  * starts from the same cell with the same D0 and gets the same sequence of noise draws. Thread-safe: run() may be
@@ -55,9 +59,11 @@ public:
    *            and seed are set per trial
    * @param[in] run_seed --seed of the run
    * @param[in] iterations BO iterations per trial
+   * @param[in] sensing where the agent reads and its receiver noise
+   * @throw std::invalid_argument on invalid receiver noise settings
    */
   TrialRunner(const EvalScenario& scenario, const localization::LocalizerParams& params, std::uint64_t run_seed,
-              int iterations);
+              int iterations, const Sensing& sensing = Sensing());
 
   /** @brief The rows of one trial: iterations + 1 of them, iteration 0 = after D0.
    *  @throw std::exception from the localizer (invalid settings, an empty F) */
@@ -68,6 +74,7 @@ private:
   localization::LocalizerParams params_;
   std::uint64_t run_seed_;
   int iterations_;
+  Sensing sensing_;
 };
 
 }  // namespace evaluation
