@@ -120,19 +120,18 @@ void JammerLocalizer::setAgentCell(const world::Cell& cell)
 
 ReadingStatus JammerLocalizer::addReading(const world::Reading& r)
 {
-  const bool variance_ok = std::isnan(r.variance) || (std::isfinite(r.variance) && r.variance > 0.0);
-  if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.rss_dbm) || std::abs(r.rss_dbm) > kMaxAbsDbm ||
-      !variance_ok)
+  switch (world::checkReading(r, world_.geometry()))
   {
-    ++counters_.rejected_nonfinite;
-    return ReadingStatus::kRejectedNonFinite;
+    case world::ReadingValidity::kNonFinite:
+      ++counters_.rejected_nonfinite;
+      return ReadingStatus::kRejectedNonFinite;
+    case world::ReadingValidity::kOffMap:
+      ++counters_.rejected_off_map;
+      return ReadingStatus::kRejectedOffMap;
+    case world::ReadingValidity::kValid:
+      break;
   }
   const world::Cell c = world_.geometry().cellAt(r.x, r.y);
-  if (!world_.geometry().contains(c))
-  {
-    ++counters_.rejected_off_map;
-    return ReadingStatus::kRejectedOffMap;
-  }
   if (!world_.feasibleSet().contains(c))
     ++counters_.outside_feasible;
   double scale = std::isnan(r.variance) ? 1.0 : std::max(1.0, r.variance / nominal_noise_);

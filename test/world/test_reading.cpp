@@ -58,6 +58,16 @@ TEST(Reading, NonFiniteValuesAndBadVariancesAreRejected)
     r.variance = v;
     EXPECT_EQ(checkReading(r, geometry()), ReadingValidity::kNonFinite) << "variance " << v;
   }
+  // No receiver reports more than kMaxAbsDbm in magnitude: implausible values are refused, the bound itself is not.
+  for (double v : {kMaxAbsDbm + 1.0, -kMaxAbsDbm - 1.0, 1e300})
+  {
+    r = at(0.0, 0.0);
+    r.rss_dbm = v;
+    EXPECT_EQ(checkReading(r, geometry()), ReadingValidity::kNonFinite) << "value " << v;
+  }
+  r = at(0.0, 0.0);
+  r.rss_dbm = -kMaxAbsDbm;
+  EXPECT_EQ(checkReading(r, geometry()), ReadingValidity::kValid);
 }
 
 TEST(Reading, OutsideTheGridIsOffMap)

@@ -32,9 +32,7 @@ enum class ReadingStatus
   kRejectedOffMap      //!< position outside the grid
 };
 
-/** @brief Largest |rss_dbm| a reading may have [dBm]: no receiver reports more, and squares of much larger values
- *         overflow the standardisation. */
-constexpr double kMaxAbsDbm = 1000.0;
+using world::kMaxAbsDbm;
 
 /** @brief Counters of addReading() outcomes. Readings inside the grid but outside F are accepted and counted. */
 struct ReadingCounters

@@ -24,17 +24,21 @@ struct Reading
   double time = 0.0;     //!< [s] (ROS time in the nodes, iteration-based in the evaluation)
 };
 
+/** @brief Largest |rss_dbm| a reading may have [dBm]: no receiver reports more, and squares of much larger values
+ *         overflow the standardisation. */
+constexpr double kMaxAbsDbm = 1000.0;
+
 /** @brief Whether a reading can enter a model of the grid (checkReading()). */
 enum class ReadingValidity
 {
   kValid,
-  kNonFinite,  //!< NaN/inf position or value, or a variance that is negative, zero or inf (NaN = not reported)
+  kNonFinite,  //!< NaN/inf position or value, |value| > kMaxAbsDbm, or a variance <= 0 or inf (NaN = not reported)
   kOffMap      //!< position outside the grid
 };
 
 /**
- * @brief The checks a reading must pass before it enters a model: finite position and value, a variance that is
- *        NaN (not reported) or finite and > 0, a position inside the grid. Readings on obstacles are valid.
+ * @brief The checks a reading must pass before it enters a model: finite position and value (|value| <= kMaxAbsDbm),
+ *        a variance that is NaN (not reported) or finite and > 0, a position inside the grid. Readings on obstacles are valid.
  */
 ReadingValidity checkReading(const Reading& reading, const GridGeometry& geometry);
 
