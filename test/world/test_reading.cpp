@@ -8,6 +8,7 @@
 
 using active_jammer_localization::world::checkReading;
 using active_jammer_localization::world::GridGeometry;
+using active_jammer_localization::world::kMaxAbsDbm;
 using active_jammer_localization::world::Reading;
 using active_jammer_localization::world::ReadingValidity;
 
