@@ -9,7 +9,7 @@ DIR may be DIR1+DIR2+...: runs of the same configuration with different --seed p
 the k-th directory are renumbered k * 1000000 + t, so give every label its directories in the same seed order).
 
 For each scenario and run: the metric's median / 75th percentile / max over trials at iterations
-0, 10, 20, 30, 40, 60, 80 (those present), the mean of the median curve over all iterations (lower = faster),
+0, 10, 20, 30, 40, 60, 80 (those present; --at LIST for others), the mean of the median curve over all iterations (lower = faster),
 and how many iterations have a median (q75) above the reference's by more than 0.05 m. Only trials present in
 every run are used, so the comparison is paired (the trial seed fixes start cell, D0 and noise).
 --summary: one row per run instead, with per scenario "mean of the median curve / median at 30 / q75 at the last
@@ -87,6 +87,8 @@ def main(argv):
     ap.add_argument("args", nargs="*", help="METHOD REF_LABEL=DIR [LABEL=DIR ...]")
     ap.add_argument("--trials", type=int, default=None, help="use the first N paired trials")
     ap.add_argument("--metric", default="boe_m", help="iterations.csv column [boe_m]")
+    ap.add_argument("--at", default=",".join(str(m) for m in MARKS),
+                    help="comma list of the iterations shown [%(default)s]")
     ap.add_argument("--summary", action="store_true", help="one row per run")
     ap.add_argument("--exact", nargs=2, metavar=("RUN_A", "RUN_B"), help="row-for-row check of non-timing columns")
     opts = ap.parse_args(argv[1:])
@@ -95,6 +97,10 @@ def main(argv):
     if len(opts.args) < 2:
         ap.error("need METHOD and at least one LABEL=DIR (or --exact RUN_A RUN_B)")
     args, trials_limit, metric, summary = opts.args, opts.trials, opts.metric, opts.summary
+    try:
+        at = [int(m) for m in opts.at.split(",") if m.strip()]
+    except ValueError:
+        ap.error("--at: expected a comma list of iterations, got '%s'" % opts.at)
     method = args[0]
     runs = [(label, load(d, method, metric)) for label, d in (a.rsplit("=", 1) for a in args[1:])]
     scenarios = sorted(set.intersection(*(set(r) for _, r in runs)))
@@ -108,7 +114,7 @@ def main(argv):
         trials = [t for t in trials if all((t, it) in keys for it in iterations)]
         if not trials:
             continue
-        marks = [m for m in MARKS if m in iterations]
+        marks = [m for m in at if m in iterations]
         for label, r in runs:
             c = curves(r[s], trials, iterations)
             last = iterations[-1]
