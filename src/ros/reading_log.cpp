@@ -3,6 +3,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -19,17 +20,11 @@ double parseDouble(const std::string& s, const std::string& where)
 {
   if (s == "nan" || s == "-nan" || s == "NaN")
     return std::numeric_limits<double>::quiet_NaN();
-  std::size_t used = 0;
-  double v = 0.0;
-  try
-  {
-    v = std::stod(s, &used);
-  }
-  catch (const std::exception&)
-  {
-    used = 0;
-  }
-  if (used != s.size() || s.empty())
+  // strtod, not stod: stod throws on the ERANGE of a denormal, which format() writes (%.17g) and must read back.
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size() || (errno == ERANGE && std::isinf(v)))
     throw std::runtime_error(where + ": '" + s + "' is not a number");
   return v;
 }

@@ -109,6 +109,8 @@ private:
   /** Even-odd fill over the outer ring and its inner rings: courtyards stay free. */
   void fill(const std::vector<std::vector<std::pair<double, double>>>& rings, float top)
   {
+    if (rings.front().size() < 3)
+      return;  // nodes without a location: no footprint
     double minx = 1e300, maxx = -1e300, miny = 1e300, maxy = -1e300;
     for (const auto& p : rings.front())
     {
@@ -118,10 +120,10 @@ private:
       maxy = std::max(maxy, p.second);
     }
     const double r = columns_.resolution;
-    const int i0 = std::max(0, static_cast<int>(std::ceil(minx / r - columns_.key_x0 - 0.5)));
-    const int i1 = std::min(columns_.nx - 1, static_cast<int>(std::floor(maxx / r - columns_.key_x0 - 0.5)));
-    const int j0 = std::max(0, static_cast<int>(std::ceil(miny / r - columns_.key_y0 - 0.5)));
-    const int j1 = std::min(columns_.ny - 1, static_cast<int>(std::floor(maxy / r - columns_.key_y0 - 0.5)));
+    const int i0 = ColumnRaster::firstIndex(minx / r - columns_.key_x0 - 0.5, columns_.nx);
+    const int i1 = ColumnRaster::lastIndex(maxx / r - columns_.key_x0 - 0.5, columns_.nx);
+    const int j0 = ColumnRaster::firstIndex(miny / r - columns_.key_y0 - 0.5, columns_.ny);
+    const int j1 = ColumnRaster::lastIndex(maxy / r - columns_.key_y0 - 0.5, columns_.ny);
     for (int j = j0; j <= j1; ++j)
     {
       const double py = columns_.centerY(j);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "active_jammer_localization/world/raster_csv.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -44,7 +45,7 @@ std::vector<double> readRasterCsv(const std::string& path, const GridGeometry& g
 
   const std::size_t n = geometry.cellCount();
   std::vector<double> values;
-  values.reserve(n);
+  values.reserve(std::min(n, text.size() / 6));  // a row has at least "x,y,v\n"
   const std::string expected_header = "x,y," + value_column;
   // Cell centres are checked to 1e-3 m, plus a relative slack for large (UTM-like) coordinates.
   const double tol_x = 1e-3 + 1e-9 * (std::abs(geometry.origin_x) + geometry.width());

@@ -35,9 +35,12 @@ Scenario loadScenario(const std::string& dir_or_yaml)
     if (!grid[k])
       yaml.fail(grid, std::string("grid.") + k, "missing");
   s.grid.resolution = yaml.readDouble(grid["resolution"], "grid.resolution");
-  if (s.grid.resolution <= 0.0)
-    yaml.fail(grid["resolution"], "grid.resolution", "must be positive");
+  // Bounds keep every derived coordinate finite in float (MRPT's grid) and every cell and voxel key inside int.
+  if (s.grid.resolution < 1e-3 || s.grid.resolution > 1e5)
+    yaml.fail(grid["resolution"], "grid.resolution", "must be between 0.001 and 100000 m");
   const std::vector<double> origin = yaml.readList(grid["origin"], "grid.origin", 2);
+  if (std::abs(origin[0]) > 1e8 || std::abs(origin[1]) > 1e8)
+    yaml.fail(grid["origin"], "grid.origin", "must lie within 1e8 m of the frame origin");
   s.grid.origin_x = origin[0];
   s.grid.origin_y = origin[1];
   const std::vector<double> size = yaml.readList(grid["size"], "grid.size", 2);
@@ -48,6 +51,8 @@ Scenario loadScenario(const std::string& dir_or_yaml)
   s.grid.ny = static_cast<int>(size[1]);
   if (s.grid.cellCount() > 100000000u)  // 10^8 cells: several GB of rasters, surely a typo
     yaml.fail(grid["size"], "grid.size", "grid of " + std::to_string(s.grid.cellCount()) + " cells is too large");
+  if (s.grid.width() > 1e8 || s.grid.height() > 1e8)
+    yaml.fail(grid["size"], "grid.size", "grid wider than 1e8 m");
   yaml.warnUnknown(grid, "grid.", {"resolution", "origin", "size"}, s.warnings);
 
   if (root["buildings"])

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "active_jammer_localization/world/scenario_yaml.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -35,8 +36,9 @@ ScenarioYaml::ScenarioYaml(const std::string& dir_or_yaml)
   {
     throw ScenarioError(file_ + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
   }
-  if (!root_.IsMap())
-    throw ScenarioError(file_ + ": expected a YAML mapping at the top level");
+  if (!root_.IsMap())  // an empty file has no mark: line 1
+    throw ScenarioError(file_ + ":" + std::to_string(std::max(0, root_.Mark().line) + 1) +
+                        ": expected a YAML mapping at the top level");
   const YAML::Node format = root_["format"];
   if (!format)
     throw ScenarioError(file_ + ": key 'format': missing (expected '" + kFormat + "')");

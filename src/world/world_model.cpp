@@ -128,6 +128,9 @@ WorldModel WorldModel::fromScenario(const Scenario& scenario, const WorldParams&
   w.warnings_ = scenario.warnings;
   StageTimer timer(w.timings_);
   const double res_o = octreeResolution(params, g);
+  const bool uses_columns = !scenario.buildings_path.empty() || params.build_octree;
+  if (const std::string problem = columnRasterProblem(g, res_o); uses_columns && !problem.empty())
+    throw ScenarioError(scenario.file + ": key 'grid': " + problem + " (WorldParams::octree_resolution_m)");
 
   if (!scenario.heights_path.empty())
   {
@@ -155,6 +158,8 @@ WorldModel WorldModel::fromScenario(const Scenario& scenario, const WorldParams&
     {
       tree = readOctomapFile(path);
       timer.lap("read octomap");
+      if (const std::string problem = columnRasterProblem(g, tree->getResolution()); !have_heights && !problem.empty())
+        throw ScenarioError(path + ": " + problem + " for the grid of " + scenario.file);
       const double low = lowestOccupiedZ(*tree);
       w.ground_z_ = std::isnan(params.ground_z_m) ? (std::isnan(low) ? 0.0 : low) : params.ground_z_m;
     }
@@ -230,7 +235,8 @@ bool WorldModel::fromOctomap(const octomap::OcTree& tree, const GridGeometry& ge
                              WorldModel& out)
 {
   if (geometry.nx <= 0 || geometry.ny <= 0 || !(geometry.resolution > 0.0) ||
-      !(params.projection_min_cover > 0.0 && params.projection_min_cover <= 1.0))
+      !(params.projection_min_cover > 0.0 && params.projection_min_cover <= 1.0) ||
+      !columnRasterProblem(geometry, tree.getResolution()).empty())
     return false;
   WorldModel w;
   w.scenario_.name = "octomap";
@@ -284,7 +290,7 @@ void WorldModel::finish()
   grid->setSize(static_cast<float>(x0), static_cast<float>(x0 + g.width()), static_cast<float>(y0),
                 static_cast<float>(y0 + g.height()), static_cast<float>(g.resolution), 1.0f);
   if (static_cast<int>(grid->getSizeX()) != g.nx || static_cast<int>(grid->getSizeY()) != g.ny)
-    throw std::runtime_error("WorldModel: MRPT grid is " + std::to_string(grid->getSizeX()) + " x " +
+    throw ScenarioError(scenario_.file + ": key 'grid': MRPT grid is " + std::to_string(grid->getSizeX()) + " x " +
                              std::to_string(grid->getSizeY()) + " cells, expected " + std::to_string(g.nx) + " x " +
                              std::to_string(g.ny));
   for (int j = 0; j < g.ny; ++j)

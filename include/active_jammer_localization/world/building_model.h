@@ -36,9 +36,25 @@ struct ColumnRaster
 
   double centerX(int i) const { return (key_x0 + i + 0.5) * resolution; }
   double centerY(int j) const { return (key_y0 + j + 0.5) * resolution; }
-  /** @brief Empty raster of NaN covering the area of the grid. */
+  /** @brief First column index >= x: ceil(x) clamped to [0, n] in double, so a far vertex cannot overflow the int;
+   *         n (no column) for NaN. */
+  static int firstIndex(double x, int n);
+  /** @brief Last column index <= x: floor(x) clamped to [-1, n - 1]; -1 for NaN. first > last means no column. */
+  static int lastIndex(double x, int n);
+  /** @brief Empty raster of NaN covering the area of the grid.
+   *  @throw std::invalid_argument when columnRasterProblem(geometry, resolution) is not empty */
   static ColumnRaster covering(const GridGeometry& geometry, double resolution);
 };
+
+/** @brief Most columns a ColumnRaster may have: a 10^8-cell grid (loadScenario's limit) at 2 x 2 voxels per cell. */
+constexpr double kMaxColumns = 4e8;
+
+/**
+ * @brief Why voxel columns of `resolution` [m] cannot cover the grid, or "" when they can: the voxel size is not
+ *        positive and finite, a column key would be beyond +-2^30 (origin too far from 0 for the voxel size), or
+ *        the raster would exceed kMaxColumns (voxels far smaller than the cells).
+ */
+std::string columnRasterProblem(const GridGeometry& geometry, double resolution);
 
 /** @brief Columns from a per-cell height raster: each column takes ground_z + height of the cell of its centre. */
 ColumnRaster columnsFromHeights(const GridGeometry& geometry, const std::vector<float>& heights,

@@ -39,14 +39,23 @@ struct GridGeometry
   double centerX(int i) const { return origin_x + (i + 0.5) * resolution; }
   /** @brief Map-frame y of the centre of row j [m]. */
   double centerY(int j) const { return origin_y + (j + 0.5) * resolution; }
-  /** @brief Cell holding the map-frame point (x, y) [m]; may lie outside the grid (check contains()). */
+  /**
+   * @brief Cell holding the map-frame point (x, y) [m]; may lie outside the grid (check contains()). A point more
+   *        than 2^30 cells away, or NaN, gives index -1 (outside): converting it to int would be undefined.
+   */
   Cell cellAt(double x, double y) const
   {
-    return Cell{static_cast<int>(std::floor((x - origin_x) / resolution)),
-                static_cast<int>(std::floor((y - origin_y) / resolution))};
+    return Cell{cellIndex((x - origin_x) / resolution), cellIndex((y - origin_y) / resolution)};
   }
   double width() const { return nx * resolution; }   //!< [m]
   double height() const { return ny * resolution; }  //!< [m]
+
+private:
+  static int cellIndex(double cells)
+  {
+    const double f = std::floor(cells);
+    return f >= -1073741824.0 && f <= 1073741824.0 ? static_cast<int>(f) : -1;  // false for NaN
+  }
 };
 
 }  // namespace world

@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Fuzzing of the building-model loaders (PLY/OBJ meshes through Assimp, .bt/.ot OctoMaps, .osm footprints through
+// libosmium), each through WorldModel::fromScenario without heights.csv, so the projection runs too:
+// docs/RELIABILITY.md.
+#include <gtest/gtest.h>
+#include <octomap/OcTree.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "active_jammer_localization/world/building_model.h"
+#include "active_jammer_localization/world/scenario.h"
+#include "active_jammer_localization/world/world_model.h"
+#include "fuzz_support.h"
+#include "scenario_fixtures.h"
+
+namespace world = active_jammer_localization::world;
+using ajl_test::TempDir;
+
+namespace
+{
+const std::string kTiny = std::string(AJL_SOURCE_DIR) + "/maps/tiny_canyon";
+
+/** Fuzz one building file format: every case writes a mutation of one of `seeds` to dir/fuzz<ext> and loads the
+ *  scenario `base` with that file as its only building model. */
+ajl_fuzz::Totals fuzzBuildings(const std::string& name, const TempDir& dir, const std::string& ext,
+                               const world::Scenario& base, const std::vector<std::string>& seeds, std::size_t cases)
+{
+  world::Scenario s = base;
+  s.heights_path.clear();
+  s.buildings_path = dir.file("fuzz" + ext);
+  return ajl_fuzz::runFuzz(name, cases, [&](std::size_t k, ajl_fuzz::Rng& rng, std::string& in) {
+    const std::size_t which = k % seeds.size();
+    ajl_fuzz::Mutator m(rng);
+    in = k < seeds.size() ? seeds[which] : m.mutate(seeds[which]);
+    ajl_fuzz::writeBytes(s.buildings_path, in);
+    world::WorldParams p;
+    p.build_octree = rng.chance(50);
+    const ajl_fuzz::Verdict v = ajl_fuzz::classify<world::ScenarioError>(
+        [&]() -> std::string {
+          const world::WorldModel w = world::WorldModel::fromScenario(s, p);
+          if (w.heights().size() != s.grid.cellCount() || w.feasibleSet().empty())
+            return "rasters do not match the grid or F is empty";
+          for (float h : w.heights())
+            if (!std::isfinite(h) || h < 0.0f)
+              return "non-finite or negative projected height";
+          return std::isfinite(w.groundZ()) ? "" : "non-finite ground elevation";
+        },
+        dir.path(), false, true);
+    if (k < seeds.size() && !v.valid)
+      return ajl_fuzz::Verdict{false, "unmutated seed does not load: " + v.fault};
+    return v;
+  });
+}
+
+void expectCleanRun(const ajl_fuzz::Totals& t, std::size_t seeds)
+{
+  EXPECT_EQ(t.faults, 0u);
+  if (t.cases > seeds)
+  {
+    EXPECT_GT(t.errors, 0u);  // edits are refused, or
+    EXPECT_GT(t.valid, seeds);  // load as another model
+  }
+}
+}  // namespace
+
+TEST(BuildingModelFuzz, MutatedPlyMeshesGiveAWorldOrAClearError)
+{
+  TempDir d("ajl_fuzz_ply");
+  const world::Scenario tiny = world::loadScenario(kTiny);
+  ajl_test::writeBoxMesh(d.file("seed.ply"), {{-60, -30, -40, -10, 0, 12}, {-20, 0, 10, 20, 0, 25}}, false);
+  // Binary PLY (the bundled file) and ASCII PLY.
+  const std::vector<std::string> ply = {ajl_fuzz::readBytes(kTiny + "/buildings.ply"),
+                                        ajl_fuzz::readBytes(d.file("seed.ply"))};
+  expectCleanRun(fuzzBuildings("mesh_ply", d, ".ply", tiny, ply, ajl_fuzz::fuzzCases(2000)), ply.size());
+}
+
+TEST(BuildingModelFuzz, MutatedObjMeshesGiveAWorldOrAClearError)
+{
+  TempDir d("ajl_fuzz_obj");
+  const world::Scenario tiny = world::loadScenario(kTiny);
+  ajl_test::writeBoxMesh(d.file("seed.obj"), {{-60, -30, -40, -10, 0, 12}, {-20, 0, 10, 20, 0, 25}}, true);
+  const std::vector<std::string> obj = {ajl_fuzz::readBytes(d.file("seed.obj"))};
+  expectCleanRun(fuzzBuildings("mesh_obj", d, ".obj", tiny, obj, ajl_fuzz::fuzzCases(2000)), obj.size());
+}
+
+TEST(BuildingModelFuzz, MutatedOctomapsGiveAWorldOrAClearError)
+{
+  TempDir d("ajl_fuzz_octomap");
+  const auto g = ajl_test::grid(12, 10, 2.0, 0.0, 0.0);
+  const world::Scenario small = [&] {
+    ajl_test::writeHeightsScenario(d.path(), g, std::vector<double>(g.cellCount(), 0.0));
+    return world::loadScenario(d.path());
+  }();
+  const std::vector<double> h = ajl_test::boxHeights(g, {{2, 2, 8, 6, 0, 9}, {12, 10, 18, 18, 0, 4}});
+  const std::vector<float> hf(h.begin(), h.end());
+  const auto tree = world::octreeFromColumns(world::columnsFromHeights(g, hf, 1.0, 0.0), 0.0);
+  ASSERT_TRUE(tree->writeBinary(d.file("seed.bt")));
+  ASSERT_TRUE(tree->write(d.file("seed.ot")));
+  const std::vector<std::string> bt = {ajl_fuzz::readBytes(d.file("seed.bt"))};
+  expectCleanRun(fuzzBuildings("octomap_bt", d, ".bt", small, bt, ajl_fuzz::fuzzCases(2000)), 1);
+  const std::vector<std::string> ot = {ajl_fuzz::readBytes(d.file("seed.ot"))};
+  expectCleanRun(fuzzBuildings("octomap_ot", d, ".ot", small, ot, ajl_fuzz::fuzzCases(2000)), 1);
+}
+
+TEST(BuildingModelFuzz, MutatedOsmFootprintsGiveAWorldOrAClearError)
+{
+  if (!world::osmSupported())
+    GTEST_SKIP() << "built without libosmium";
+  TempDir d("ajl_fuzz_osm");
+  const auto g = ajl_test::grid(32, 32, 2.0, 0.0, 0.0);
+  ajl_test::writeHeightsScenario(d.path(), g, std::vector<double>(g.cellCount(), 0.0));
+  world::Scenario s = world::loadScenario(d.path());
+  s.geo_origin = std::array<double, 2>{{0.0, 0.0}};
+  const std::vector<std::string> osm = {ajl_test::osmTwoBuildings()};
+  expectCleanRun(fuzzBuildings("osm", d, ".osm", s, osm, ajl_fuzz::fuzzCases(2000)), 1);
+}
+
+TEST(BuildingModelFuzz, RegressionFarAndTallMeshVerticesLoad)
+{
+  // A small roof 1e30 m up and a triangle 1e30 m across: before the fix, undefined int casts of its column range
+  // and an extrusion loop of up to 2^31 voxels per column; now the roof is clamped to the octree's key range.
+  TempDir d;
+  ajl_test::writeText(d.file("b.ply"), "ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\n"
+                                       "property float z\nelement face 2\nproperty list uchar int vertex_indices\n"
+                                       "end_header\n1 1 1e30\n3 1 1e30\n1 3 1e30\n1e30 1e30 5\n-1e30 1e30 5\n"
+                                       "0 -1e30 5\n3 0 1 2\n3 3 4 5\n");
+  ajl_test::writeText(d.file("scenario.yaml"), ajl_test::scenarioYaml(ajl_test::grid(8, 6), "buildings: b.ply\n"));
+  const world::WorldModel w = world::WorldModel::load(d.path());
+  EXPECT_TRUE(w.isObstacle({0, 0}));   // under the tall roof
+  EXPECT_FALSE(w.isObstacle({5, 4}));  // under the far triangle, at ground level
+  EXPECT_DOUBLE_EQ(w.groundZ(), 5.0);
+  ASSERT_TRUE(w.octree());
+}
+
+TEST(BuildingModelFuzz, RegressionOctomapResolutionMustBePositiveAndFinite)
+{
+  TempDir d;
+  octomap::OcTree tree(0.5);
+  tree.updateNode(octomap::point3d(1.0f, 1.0f, 1.0f), true);
+  ASSERT_TRUE(tree.writeBinary(d.file("ok.bt")));
+  std::string bytes = ajl_fuzz::readBytes(d.file("ok.bt"));
+  const std::size_t at = bytes.find("res 0.5");
+  ASSERT_NE(at, std::string::npos);
+  for (const std::string res : {"res 0  ", "res -1 ", "res nan"})
+  {
+    ajl_fuzz::writeBytes(d.file("bad.bt"), bytes.substr(0, at) + res + bytes.substr(at + 7));
+    const std::string e =
+        ajl_test_support::errorOf<world::ScenarioError>([&] { world::readOctomapFile(d.file("bad.bt")); });
+    EXPECT_NE(e.find("bad.bt"), std::string::npos) << res << ": " << e;
+  }
+}
