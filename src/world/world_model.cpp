@@ -287,8 +287,15 @@ void WorldModel::finish()
   // one; snap the origin ourselves so both extents are exact multiples and nx, ny are kept.
   const double x0 = g.resolution * std::round(g.origin_x / g.resolution);
   const double y0 = g.resolution * std::round(g.origin_y / g.resolution);
-  grid->setSize(static_cast<float>(x0), static_cast<float>(x0 + g.width()), static_cast<float>(y0),
-                static_cast<float>(y0 + g.height()), static_cast<float>(g.resolution), 1.0f);
+  try
+  {
+    grid->setSize(static_cast<float>(x0), static_cast<float>(x0 + g.width()), static_cast<float>(y0),
+                  static_cast<float>(y0 + g.height()), static_cast<float>(g.resolution), 1.0f);
+  }
+  catch (const std::exception& e)  // MRPT's own checks, e.g. extents that float cannot tell apart far from 0
+  {
+    throw ScenarioError(scenario_.file + ": key 'grid': MRPT cannot make this grid: " + e.what());
+  }
   if (static_cast<int>(grid->getSizeX()) != g.nx || static_cast<int>(grid->getSizeY()) != g.ny)
     throw ScenarioError(scenario_.file + ": key 'grid': MRPT grid is " + std::to_string(grid->getSizeX()) + " x " +
                              std::to_string(grid->getSizeY()) + " cells, expected " + std::to_string(g.nx) + " x " +

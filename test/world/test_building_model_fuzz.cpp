@@ -123,7 +123,7 @@ TEST(BuildingModelFuzz, RegressionFarAndTallMeshVerticesLoad)
   TempDir d;
   ajl_test::writeText(d.file("b.ply"), "ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\n"
                                        "property float z\nelement face 2\nproperty list uchar int vertex_indices\n"
-                                       "end_header\n1 1 1e30\n3 1 1e30\n1 3 1e30\n1e30 1e30 5\n-1e30 1e30 5\n"
+                                       "end_header\n0 0 1e30\n4 0 1e30\n0 4 1e30\n1e30 1e30 5\n-1e30 1e30 5\n"
                                        "0 -1e30 5\n3 0 1 2\n3 3 4 5\n");
   ajl_test::writeText(d.file("scenario.yaml"), ajl_test::scenarioYaml(ajl_test::grid(8, 6), "buildings: b.ply\n"));
   const world::WorldModel w = world::WorldModel::load(d.path());

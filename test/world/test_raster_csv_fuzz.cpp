@@ -22,8 +22,8 @@ const std::string kTiny = std::string(AJL_SOURCE_DIR) + "/maps/tiny_canyon";
 TEST(RasterCsvFuzz, MutatedHeightsCsvGivesARasterOrAClearError)
 {
   TempDir tiny("ajl_fuzz_tiny"), small("ajl_fuzz_small");
-  std::filesystem::copy_file(kTiny + "/scenario.yaml", tiny.file("scenario.yaml"));
-  std::filesystem::copy_file(kTiny + "/buildings.ply", tiny.file("buildings.ply"));
+  for (const char* f : {"scenario.yaml", "buildings.ply", "heights.csv"})
+    std::filesystem::copy_file(kTiny + "/" + f, tiny.file(f));
   const auto g = ajl_test::grid(8, 6, 2.0, -4.0, 10.0);
   ajl_test::writeHeightsScenario(small.path(), g, ajl_test::boxHeights(g, {{0, 12, 4, 16, 0, 9}}));
   const std::string seeds[2] = {ajl_fuzz::readBytes(kTiny + "/heights.csv"),
