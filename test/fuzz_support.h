@@ -326,6 +326,29 @@ Verdict classify(F&& load, const std::string& file_hint, bool need_line_or_key, 
   return v;
 }
 
+/** @brief Run `f` (returns "" or the reason its result is invalid) where no exception is allowed at all. */
+template <typename F>
+Verdict mustNotThrow(F&& f)
+{
+  Verdict v;
+  try
+  {
+    v.fault = f();
+    v.valid = v.fault.empty();
+    if (!v.valid)
+      v.fault = "invalid result: " + v.fault;
+  }
+  catch (const std::exception& e)
+  {
+    v.fault = std::string("escaped ") + typeid(e).name() + ": " + e.what();
+  }
+  catch (...)
+  {
+    v.fault = "escaped a non-std exception";
+  }
+  return v;
+}
+
 /** @brief Totals of one fuzz run, for the test's assertions and its summary line. */
 struct Totals
 {

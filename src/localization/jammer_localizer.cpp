@@ -287,6 +287,10 @@ AcquireResult JammerLocalizer::acquire()
   last_plan_best_y_ = best_y;
   if (strategy_->needsAcquisition())
   {
+    if (mean.size() != static_cast<Eigen::Index>(F.size()))
+      throw std::invalid_argument("JammerLocalizer::acquire: no reading ingested yet (" +
+                                  std::to_string(counters_.accepted) +
+                                  " accepted); call update() after an accepted addReading() first");
     acquisition_map_ = acquisition_->evaluate(surrogate_->model(), features_, mean, variance);
     // Keep the planner's input finite: a non-finite value becomes the least attractive one.
     double lowest = 0.0;

@@ -116,8 +116,7 @@ TEST(JammerLocalizerFuzz, RandomAndExtremeReadingsNeverCrashOrThrow)
       in += buf;
     }
     const std::size_t batches = 1 + rng.below(3);
-    return ajl_fuzz::classify<std::exception>(
-        [&]() -> std::string {
+    return ajl_fuzz::mustNotThrow([&]() -> std::string {
           JammerLocalizer loc(w, p, w.feasibleSet().cell(0));
           long accepted = 0;
           for (std::size_t i = 0; i < readings.size(); ++i)
@@ -125,8 +124,8 @@ TEST(JammerLocalizerFuzz, RandomAndExtremeReadingsNeverCrashOrThrow)
             accepted += loc.addReading(readings[i]) == ReadingStatus::kAccepted ? 1 : 0;
             if ((i + 1) % (readings.size() / batches + 1) == 0 || i + 1 == readings.size())
             {
-              loc.update();
-              loc.acquire();
+              if (loc.update())  // acquire() needs an ingested reading (documented; RegressionAcquireBeforeAnyReading)
+                loc.acquire();
             }
           }
           const ReadingCounters& c = loc.readingCounters();
@@ -140,11 +139,10 @@ TEST(JammerLocalizerFuzz, RandomAndExtremeReadingsNeverCrashOrThrow)
           if (bad.empty() && accepted > 0 && !e.boe.valid)
             return "accepted readings but no best-observed estimate";
           return bad;
-        },
-        "\x01 no exception is a clean outcome", false);
+    });
   });
   EXPECT_EQ(t.faults, 0u);
-  EXPECT_EQ(t.errors, 0u);  // any exception is a fault here (classify cannot match the impossible file name)
+  EXPECT_EQ(t.valid, t.cases);
 }
 
 TEST(JammerLocalizerFuzz, RegressionFarFiniteReadingIsOffMap)
@@ -164,4 +162,25 @@ TEST(JammerLocalizerFuzz, RegressionFarFiniteReadingIsOffMap)
   }
   EXPECT_EQ(loc.readingCounters().rejected_off_map, 8);
   EXPECT_FALSE(w.geometry().contains(w.geometry().cellAt(std::numeric_limits<double>::quiet_NaN(), 0.0)));
+}
+
+TEST(JammerLocalizerFuzz, RegressionAcquireBeforeAnyReadingIsAClearError)
+{
+  // Every reading rejected, then acquire(): before the fix a bare "mean/variance sizes (0, 0) differ" from the
+  // acquisition function.
+  const world::WorldModel& w = tinyWorld();
+  JammerLocalizer loc(w, paperProfile(), w.feasibleSet().cell(0));
+  world::Reading r;
+  r.x = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(loc.addReading(r), ReadingStatus::kRejectedNonFinite);
+  EXPECT_FALSE(loc.update());
+  try
+  {
+    loc.acquire();
+    ADD_FAILURE() << "acquire() without data did not throw";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("no reading ingested yet"), std::string::npos) << e.what();
+  }
 }

@@ -129,6 +129,8 @@ public:
    * @brief Acquisition map over F (acquisitionMap()) and the exploitation / local exploitation target, no path; the
    *        agent does not move. Call it once per update: the local step's patience counts its calls. Strategies
    *        without an acquisition (rm, ris) get an empty result and no map.
+   * @throw std::invalid_argument (strategies with an acquisition) when no reading was ingested yet: update()
+   *        returned false so far, e.g. every reading was rejected; plan() and step() likewise
    */
   AcquireResult acquire();
   /** @brief acquire(), then the strategy's path and waypoints to its target; moves the agent to the path end. */
