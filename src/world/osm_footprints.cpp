@@ -4,9 +4,12 @@
 #include "active_jammer_localization/world/building_model.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 
 #include "active_jammer_localization/world/scenario.h"
 
@@ -64,6 +67,68 @@ double leadingNumber(const char* v)
   char* end = nullptr;
   const double x = std::strtod(v, &end);
   return end == v || !std::isfinite(x) ? std::numeric_limits<double>::quiet_NaN() : x;
+}
+
+/** A plain decimal coordinate: optional '-', 1 to 3 digits, optionally '.' and 1 to 12 digits. */
+bool plainCoordinate(const std::string& v)
+{
+  std::size_t k = v.size() > 0 && v[0] == '-' ? 1 : 0;
+  const std::size_t int_start = k;
+  while (k < v.size() && std::isdigit(static_cast<unsigned char>(v[k])))
+    ++k;
+  if (k == int_start || k - int_start > 3)
+    return false;
+  if (k == v.size())
+    return true;
+  if (v[k] != '.')
+    return false;
+  const std::size_t frac_start = ++k;
+  while (k < v.size() && std::isdigit(static_cast<unsigned char>(v[k])))
+    ++k;
+  return k == v.size() && k > frac_start && k - frac_start <= 12;
+}
+
+/**
+ * Every lat/lon attribute of an .osm XML text is a plain decimal coordinate, else a ScenarioError naming the line.
+ * libosmium 2.19 scales a coordinate such as "1e18" or a long digit run by repeated * 10 in int64 before its
+ * range check (signed overflow, undefined behaviour), so such values must not reach it.
+ */
+void checkOsmCoordinates(const std::string& path)
+{
+  if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".pbf") == 0)
+    return;  // binary: libosmium's PBF decoder reads integers
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  static const char* const kNames[] = {"lat", "lon", "minlat", "minlon", "maxlat", "maxlon"};
+  std::size_t line = 1;
+  for (std::size_t i = 0; i < text.size(); ++i)
+  {
+    if (text[i] == '\n')
+      ++line;
+    if (i == 0 || !std::isspace(static_cast<unsigned char>(text[i - 1])))
+      continue;
+    for (const char* name : kNames)
+    {
+      const std::size_t n = std::strlen(name);
+      if (text.compare(i, n, name) != 0)
+        continue;
+      std::size_t k = i + n;
+      while (k < text.size() && std::isspace(static_cast<unsigned char>(text[k])))
+        ++k;
+      if (k >= text.size() || text[k] != '=')
+        continue;
+      ++k;
+      while (k < text.size() && std::isspace(static_cast<unsigned char>(text[k])))
+        ++k;
+      if (k >= text.size() || (text[k] != '"' && text[k] != '\''))
+        continue;
+      const std::size_t end = text.find(text[k], k + 1);
+      const std::string value = text.substr(k + 1, end == std::string::npos ? std::string::npos : end - k - 1);
+      if (end == std::string::npos || !plainCoordinate(value))
+        throw ScenarioError(path + ":" + std::to_string(line) + ": attribute " + name + "='" + value.substr(0, 40) +
+                            "' is not a plain decimal coordinate");
+    }
+  }
 }
 
 class FootprintHandler : public osmium::handler::Handler
@@ -166,6 +231,7 @@ ColumnRaster columnsFromOsm(const std::string& path, const GridGeometry& geometr
                             const OsmParams& params)
 {
   ColumnRaster columns = ColumnRaster::covering(geometry, resolution);
+  checkOsmCoordinates(path);
   try
   {
     const osmium::io::File file(path);

@@ -8,8 +8,8 @@
 #include <limits>
 
 #include "active_jammer_localization/ros/reading_log.h"
-#include "fuzz_support.h"
-#include "test_support.h"
+#include "../fuzz_support.h"
+#include "../test_support.h"
 
 namespace ajl = active_jammer_localization;
 

@@ -150,3 +150,18 @@ TEST(BuildingModelFuzz, RegressionOctomapResolutionMustBePositiveAndFinite)
     EXPECT_NE(e.find("bad.bt"), std::string::npos) << res << ": " << e;
   }
 }
+
+TEST(BuildingModelFuzz, RegressionOsmCoordinateThatOverflowsLibosmiumIsRefused)
+{
+  if (!world::osmSupported())
+    GTEST_SKIP() << "built without libosmium";
+  // libosmium 2.19 multiplies "1e18" up in int64 before its range check (UBSan: signed integer overflow).
+  TempDir d;
+  std::string osm = ajl_test::osmTwoBuildings();
+  osm.replace(osm.find("lat=\"0.00002\""), 13, "lat=\"1e18\"");
+  ajl_test::writeText(d.file("b.osm"), osm);
+  world::OsmParams p;
+  const std::string e = ajl_test_support::errorOf<world::ScenarioError>(
+      [&] { world::columnsFromOsm(d.file("b.osm"), ajl_test::grid(8, 8), 1.0, p); });
+  EXPECT_NE(e.find("b.osm:3: attribute lat='1e18' is not a plain decimal coordinate"), std::string::npos) << e;
+}
