@@ -15,7 +15,9 @@ namespace
 std::vector<double> neighbourhoodMax(const GridGeometry& g, const std::vector<float>& h, double radius_m)
 {
   // Disc of cell offsets whose centres lie within the radius; O(cells * disc), fine up to ~50 m at 2 m.
-  const int r = static_cast<int>(std::floor(radius_m / g.resolution + 1e-9));
+  // Offsets past the grid never reach a cell: clamped, so tiny cells cannot make a disc of 10^8 offsets.
+  const int r = static_cast<int>(
+      std::min(std::floor(radius_m / g.resolution + 1e-9), static_cast<double>(std::max(g.nx, g.ny))));
   std::vector<std::pair<int, int>> disc;
   for (int dj = -r; dj <= r; ++dj)
     for (int di = -r; di <= r; ++di)
@@ -58,7 +60,7 @@ std::vector<double> blurred(const GridGeometry& g, const std::vector<float>& h, 
   std::vector<double> src(h.begin(), h.end());
   if (sigma <= 0.0)
     return src;
-  const int half = static_cast<int>(std::ceil(3.0 * sigma));
+  const int half = static_cast<int>(std::min(std::ceil(3.0 * sigma), static_cast<double>(std::max(g.nx, g.ny))));
   std::vector<double> w(2 * half + 1);
   for (int k = -half; k <= half; ++k)
     w[k + half] = std::exp(-0.5 * k * k / (sigma * sigma));

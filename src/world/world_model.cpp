@@ -287,6 +287,15 @@ void WorldModel::finish()
   // one; snap the origin ourselves so both extents are exact multiples and nx, ny are kept.
   const double x0 = g.resolution * std::round(g.origin_x / g.resolution);
   const double y0 = g.resolution * std::round(g.origin_y / g.resolution);
+  // MRPT keeps float extents: far from 0 with small cells they cannot tell the cells apart. Checked here, as MRPT's
+  // own assertion would be (with a slow backtrace).
+  const float fx0 = static_cast<float>(x0), fx1 = static_cast<float>(x0 + g.width());
+  const float fy0 = static_cast<float>(y0), fy1 = static_cast<float>(y0 + g.height());
+  const float fres = static_cast<float>(g.resolution);
+  if (!(fx1 > fx0 && fy1 > fy0) || std::lround((fx1 - fx0) / fres) != g.nx || std::lround((fy1 - fy0) / fres) != g.ny)
+    throw ScenarioError(scenario_.file + ": key 'grid': " + std::to_string(g.nx) + " x " + std::to_string(g.ny) +
+                        " cells of " + std::to_string(g.resolution) + " m at origin (" + std::to_string(g.origin_x) +
+                        ", " + std::to_string(g.origin_y) + ") do not fit MRPT's float grid extents");
   try
   {
     grid->setSize(static_cast<float>(x0), static_cast<float>(x0 + g.width()), static_cast<float>(y0),

@@ -81,7 +81,8 @@ TEST(BuildingModelFuzz, MutatedObjMeshesGiveAWorldOrAClearError)
   const world::Scenario tiny = world::loadScenario(kTiny);
   ajl_test::writeBoxMesh(d.file("seed.obj"), {{-60, -30, -40, -10, 0, 12}, {-20, 0, 10, 20, 0, 25}}, true);
   const std::vector<std::string> obj = {ajl_fuzz::readBytes(d.file("seed.obj"))};
-  expectCleanRun(fuzzBuildings("mesh_obj", d, ".obj", tiny, obj, ajl_fuzz::fuzzCases(2000)), obj.size());
+  // Assimp and libosmium take ~10 ms a case: fewer cases by default than the other loaders.
+  expectCleanRun(fuzzBuildings("mesh_obj", d, ".obj", tiny, obj, ajl_fuzz::fuzzCases(400)), obj.size());
 }
 
 TEST(BuildingModelFuzz, MutatedOctomapsGiveAWorldOrAClearError)
@@ -113,7 +114,7 @@ TEST(BuildingModelFuzz, MutatedOsmFootprintsGiveAWorldOrAClearError)
   world::Scenario s = world::loadScenario(d.path());
   s.geo_origin = std::array<double, 2>{{0.0, 0.0}};
   const std::vector<std::string> osm = {ajl_test::osmTwoBuildings()};
-  expectCleanRun(fuzzBuildings("osm", d, ".osm", s, osm, ajl_fuzz::fuzzCases(2000)), 1);
+  expectCleanRun(fuzzBuildings("osm", d, ".osm", s, osm, ajl_fuzz::fuzzCases(500)), 1);
 }
 
 TEST(BuildingModelFuzz, RegressionFarAndTallMeshVerticesLoad)

@@ -127,8 +127,9 @@ TEST(ScenarioFuzz, RegressionVoxelsTooSmallForTheGridAreAClearError)
 
 TEST(ScenarioFuzz, RegressionMrptGridMismatchIsAScenarioError)
 {
-  // Far from 0 with millimetre cells, MRPT's float extents lose the cell count: a ScenarioError, not a bare
-  // std::runtime_error (before the fix).
+  // Far from 0 with millimetre cells, MRPT's float extents lose the cell count: a ScenarioError, not MRPT's
+  // std::logic_error (before the fix). The 10 m height-feature disc of 0.001 m cells was also 3e8 offsets
+  // (2.5 GB, 5 s) before it was clamped to the grid.
   TempDir d;
   const auto g = ajl_test::grid(10, 10, 0.001, 9e7, 0.0);
   ajl_test::writeHeightsScenario(d.path(), g, std::vector<double>(g.cellCount(), 0.0));
