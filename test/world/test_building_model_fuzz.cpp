@@ -166,3 +166,54 @@ TEST(BuildingModelFuzz, RegressionOsmCoordinateThatOverflowsLibosmiumIsRefused)
       [&] { world::columnsFromOsm(d.file("b.osm"), ajl_test::grid(8, 8), 1.0, p); });
   EXPECT_NE(e.find("b.osm:3: attribute lat='1e18' is not a plain decimal coordinate"), std::string::npos) << e;
 }
+
+TEST(BuildingModelFuzz, RegressionMalformedPlyIsAClearErrorNotAnAssimpCrash)
+{
+  // Assimp 5.2.5's PLY importer hung on the first input (a header cut inside "end_header", fuzz seed 1 case 20)
+  // and crashed on bodies shorter than their header's counts or with out-of-range indices; our reader refuses them.
+  TempDir d;
+  const std::string header = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                             "property float y\nproperty float z\nelement face 1\n"
+                             "property list uchar int vertex_indices\n";
+  const std::string face_ok = std::string("\x03\x00\x00\x00\x00\x01\x00\x00\x00\x02\x00\x00\x00", 13);
+  const std::string bad_index = std::string("\x03\x00\x00\x00\x00\x01\x00\x00\x00\x09\x00\x00\x00", 13);
+  const std::string vertices(36, '\0');
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {header + "end_h", "header ends without 'end_header'"},
+      {header + "end_header\n" + vertices.substr(0, 20), "element 'vertex' 1"},
+      {header + "end_header\n" + vertices + face_ok.substr(0, 6), "element 'face' 0"},
+      {header + "end_header\n" + vertices + bad_index, "vertex index 9.000000 is not one of the 3"},
+      {"ply\nformat ascii 1.0\nelement vertex 99999999999\nend_header\n", "count larger than the file"}};
+  for (const auto& [bytes, expected] : cases)
+  {
+    ajl_fuzz::writeBytes(d.file("m.ply"), bytes);
+    double min_z = 0.0;
+    const std::string e = ajl_test_support::errorOf<world::ScenarioError>(
+        [&] { world::columnsFromMesh(d.file("m.ply"), ajl_test::grid(4, 4), 1.0, min_z); });
+    EXPECT_NE(e.find(expected), std::string::npos) << e;
+  }
+  ajl_fuzz::writeBytes(d.file("m.ply"), header + "end_header\n" + vertices + face_ok);
+  double min_z = 1.0;  // the well-formed file: a degenerate triangle raises no roof but loads
+  EXPECT_NO_THROW(world::columnsFromMesh(d.file("m.ply"), ajl_test::grid(4, 4), 1.0, min_z));
+  EXPECT_EQ(min_z, 0.0);
+}
+
+TEST(BuildingModelFuzz, RegressionTruncatedOctomapIsAClearErrorNotUnboundedAllocation)
+{
+  // OctoMap 1.9 reads past the end of a truncated node stream and allocated until the fuzz run was killed
+  // (octomap_bt / octomap_ot, first 100 cases); the structure is now checked before OctoMap reads it.
+  TempDir d;
+  octomap::OcTree tree(0.5);
+  tree.updateNode(octomap::point3d(1.0f, 1.0f, 1.0f), true);
+  ASSERT_TRUE(tree.writeBinary(d.file("ok.bt")));
+  ASSERT_TRUE(tree.write(d.file("ok.ot")));
+  for (const std::string ext : {".bt", ".ot"})
+  {
+    const std::string bytes = ajl_fuzz::readBytes(d.file("ok" + ext));
+    const std::size_t data = bytes.find("data\n") + 5;
+    ajl_fuzz::writeBytes(d.file("cut" + ext), bytes.substr(0, data + 1));
+    const std::string e =
+        ajl_test_support::errorOf<world::ScenarioError>([&] { world::readOctomapFile(d.file("cut" + ext)); });
+    EXPECT_NE(e.find("node data truncated"), std::string::npos) << ext << ": " << e;
+  }
+}
