@@ -5,6 +5,7 @@
 #ifndef ACTIVE_JAMMER_LOCALIZATION_TEST_FUZZ_SUPPORT_H
 #define ACTIVE_JAMMER_LOCALIZATION_TEST_FUZZ_SUPPORT_H
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -357,6 +358,25 @@ struct Totals
   std::size_t errors = 0;
   std::size_t faults = 0;
 };
+
+/** @brief Cases 0..seeds-1 run the unmutated seeds: a seed that does not load is a fault of the test itself. */
+inline Verdict seedMustLoad(std::size_t k, std::size_t seeds, const Verdict& v)
+{
+  if (k < seeds && !v.valid)
+    return Verdict{false, "unmutated seed does not load: " + v.fault};
+  return v;
+}
+
+/** @brief No fault; and past the seeds, some mutations were refused and some loaded (the driver reaches both). */
+inline void expectCleanRun(const Totals& t, std::size_t seeds)
+{
+  EXPECT_EQ(t.faults, 0u);
+  if (t.cases > seeds)
+  {
+    EXPECT_GT(t.errors, 0u);
+    EXPECT_GT(t.valid, std::min<std::size_t>(seeds, t.cases));
+  }
+}
 
 /**
  * @brief Run cases 0..n-1 (only case AJL_FUZZ_CASE when set) of `name`. Case k draws everything from

@@ -39,14 +39,7 @@ TEST(GroundTruthFuzz, MutatedJammerKeysGiveJammersOrAClearError)
               return "";
             },
             yaml, true, true);
-        if (k < seeds.size() && !v.valid)
-          return ajl_fuzz::Verdict{false, "unmutated seed does not load: " + v.fault};
-        return v;
+        return ajl_fuzz::seedMustLoad(k, seeds.size(), v);
       });
-  EXPECT_EQ(t.faults, 0u);
-  if (t.cases > seeds.size())
-  {
-    EXPECT_GT(t.valid, 0u);
-    EXPECT_GT(t.errors, 0u);
-  }
+  ajl_fuzz::expectCleanRun(t, seeds.size());
 }

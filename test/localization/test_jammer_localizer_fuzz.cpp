@@ -8,23 +8,14 @@
 
 #include "active_jammer_localization/localization/jammer_localizer.h"
 #include "fuzz_support.h"
+#include "localization_fixtures.h"
 
 using namespace active_jammer_localization;
 using namespace active_jammer_localization::localization;
 
 namespace
 {
-const std::string kTiny = std::string(AJL_SOURCE_DIR) + "/maps/tiny_canyon";
-
-const world::WorldModel& tinyWorld()
-{
-  static const world::WorldModel w = [] {
-    world::WorldParams p;
-    p.build_octree = false;
-    return world::WorldModel::load(kTiny, p);
-  }();
-  return w;
-}
+using ajl_localization_test::tinyWorld;
 
 double extreme(ajl_fuzz::Rng& rng)
 {

@@ -116,12 +116,7 @@ TEST(ReadingLogFuzz, MutatedLogsGiveEventsOrAClearError)
             },
             path, true, true);
       });
-  EXPECT_EQ(t.faults, 0u);
-  if (t.cases > seeds.size())
-  {
-    EXPECT_GT(t.valid, 0u);
-    EXPECT_GT(t.errors, 0u);
-  }
+  ajl_fuzz::expectCleanRun(t, seeds.size());
 }
 
 TEST(ReadingLogFuzz, WrittenEventsWithExtremeValuesReadBackBitForBit)

@@ -47,21 +47,10 @@ ajl_fuzz::Totals fuzzBuildings(const std::string& name, const TempDir& dir, cons
           return std::isfinite(w.groundZ()) ? "" : "non-finite ground elevation";
         },
         dir.path(), false, true);
-    if (k < seeds.size() && !v.valid)
-      return ajl_fuzz::Verdict{false, "unmutated seed does not load: " + v.fault};
-    return v;
+    return ajl_fuzz::seedMustLoad(k, seeds.size(), v);
   });
 }
 
-void expectCleanRun(const ajl_fuzz::Totals& t, std::size_t seeds)
-{
-  EXPECT_EQ(t.faults, 0u);
-  if (t.cases > seeds)
-  {
-    EXPECT_GT(t.errors, 0u);  // edits are refused, or
-    EXPECT_GT(t.valid, seeds);  // load as another model
-  }
-}
 }  // namespace
 
 TEST(BuildingModelFuzz, MutatedPlyMeshesGiveAWorldOrAClearError)
@@ -72,7 +61,7 @@ TEST(BuildingModelFuzz, MutatedPlyMeshesGiveAWorldOrAClearError)
   // Binary PLY (the bundled file) and ASCII PLY.
   const std::vector<std::string> ply = {ajl_fuzz::readBytes(kTiny + "/buildings.ply"),
                                         ajl_fuzz::readBytes(d.file("seed.ply"))};
-  expectCleanRun(fuzzBuildings("mesh_ply", d, ".ply", tiny, ply, ajl_fuzz::fuzzCases(2000)), ply.size());
+  ajl_fuzz::expectCleanRun(fuzzBuildings("mesh_ply", d, ".ply", tiny, ply, ajl_fuzz::fuzzCases(2000)), ply.size());
 }
 
 TEST(BuildingModelFuzz, MutatedObjMeshesGiveAWorldOrAClearError)
@@ -82,7 +71,7 @@ TEST(BuildingModelFuzz, MutatedObjMeshesGiveAWorldOrAClearError)
   ajl_test::writeBoxMesh(d.file("seed.obj"), {{-60, -30, -40, -10, 0, 12}, {-20, 0, 10, 20, 0, 25}}, true);
   const std::vector<std::string> obj = {ajl_fuzz::readBytes(d.file("seed.obj"))};
   // Assimp and libosmium take ~10 ms a case: fewer cases by default than the other loaders.
-  expectCleanRun(fuzzBuildings("mesh_obj", d, ".obj", tiny, obj, ajl_fuzz::fuzzCases(400)), obj.size());
+  ajl_fuzz::expectCleanRun(fuzzBuildings("mesh_obj", d, ".obj", tiny, obj, ajl_fuzz::fuzzCases(400)), obj.size());
 }
 
 TEST(BuildingModelFuzz, MutatedOctomapsGiveAWorldOrAClearError)
@@ -99,9 +88,9 @@ TEST(BuildingModelFuzz, MutatedOctomapsGiveAWorldOrAClearError)
   ASSERT_TRUE(tree->writeBinary(d.file("seed.bt")));
   ASSERT_TRUE(tree->write(d.file("seed.ot")));
   const std::vector<std::string> bt = {ajl_fuzz::readBytes(d.file("seed.bt"))};
-  expectCleanRun(fuzzBuildings("octomap_bt", d, ".bt", small, bt, ajl_fuzz::fuzzCases(2000)), 1);
+  ajl_fuzz::expectCleanRun(fuzzBuildings("octomap_bt", d, ".bt", small, bt, ajl_fuzz::fuzzCases(2000)), 1);
   const std::vector<std::string> ot = {ajl_fuzz::readBytes(d.file("seed.ot"))};
-  expectCleanRun(fuzzBuildings("octomap_ot", d, ".ot", small, ot, ajl_fuzz::fuzzCases(2000)), 1);
+  ajl_fuzz::expectCleanRun(fuzzBuildings("octomap_ot", d, ".ot", small, ot, ajl_fuzz::fuzzCases(2000)), 1);
 }
 
 TEST(BuildingModelFuzz, MutatedOsmFootprintsGiveAWorldOrAClearError)
@@ -114,7 +103,7 @@ TEST(BuildingModelFuzz, MutatedOsmFootprintsGiveAWorldOrAClearError)
   world::Scenario s = world::loadScenario(d.path());
   s.geo_origin = std::array<double, 2>{{0.0, 0.0}};
   const std::vector<std::string> osm = {ajl_test::osmTwoBuildings()};
-  expectCleanRun(fuzzBuildings("osm", d, ".osm", s, osm, ajl_fuzz::fuzzCases(500)), 1);
+  ajl_fuzz::expectCleanRun(fuzzBuildings("osm", d, ".osm", s, osm, ajl_fuzz::fuzzCases(500)), 1);
 }
 
 TEST(BuildingModelFuzz, RegressionFarAndTallMeshVerticesLoad)
@@ -179,7 +168,7 @@ TEST(BuildingModelFuzz, RegressionMalformedPlyIsAClearErrorNotAnAssimpCrash)
   const std::string bad_index = std::string("\x03\x00\x00\x00\x00\x01\x00\x00\x00\x09\x00\x00\x00", 13);
   const std::string vertices(36, '\0');
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {header + "end_h", "header ends without 'end_header'"},
+      {header + "end_h", "m.ply:9: unknown PLY header line 'end_h'"},
       {header + "end_header\n" + vertices.substr(0, 20), "element 'vertex' 1"},
       {header + "end_header\n" + vertices + face_ok.substr(0, 6), "element 'face' 0"},
       {header + "end_header\n" + vertices + bad_index, "vertex index 9.000000 is not one of the 3"},

@@ -57,16 +57,9 @@ TEST(RasterCsvFuzz, MutatedHeightsCsvGivesARasterOrAClearError)
                 return world::WorldModel::fromScenario(sc, p).feasibleSet().empty() ? "empty feasible set" : "";
               },
               sc.directory, false, true);
-        if (k < 2 && !v.valid)
-          return ajl_fuzz::Verdict{false, "unmutated seed does not load: " + v.fault};
-        return v;
+        return ajl_fuzz::seedMustLoad(k, 2, v);
       });
-  EXPECT_EQ(t.faults, 0u);
-  if (t.cases > 2)
-  {
-    EXPECT_GT(t.valid, 0u);
-    EXPECT_GT(t.errors, 0u);
-  }
+  ajl_fuzz::expectCleanRun(t, 2);
 }
 
 TEST(RasterCsvFuzz, RegressionHugeGridWithAShortFileFailsWithoutReservingTheGrid)

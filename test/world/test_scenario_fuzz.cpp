@@ -70,16 +70,9 @@ TEST(ScenarioFuzz, MutatedScenarioYamlGivesAWorldOrAClearError)
         in = k < 2 ? seeds[s] : m.mutate(seeds[s]);  // cases 0 and 1: the seeds themselves
         ajl_fuzz::writeBytes(dirs[s] + "/scenario.yaml", in);
         const ajl_fuzz::Verdict v = loadWorld(dirs[s]);
-        if (k < 2 && !v.valid)
-          return ajl_fuzz::Verdict{false, "unmutated seed does not load: " + v.fault};
-        return v;
+        return ajl_fuzz::seedMustLoad(k, 2, v);
       });
-  EXPECT_EQ(t.faults, 0u);
-  if (t.cases > 2)
-  {
-    EXPECT_GT(t.valid, 0u);   // mutations of values and unknown keys still load
-    EXPECT_GT(t.errors, 0u);  // and most edits are refused
-  }
+  ajl_fuzz::expectCleanRun(t, 2);
 }
 
 // Regression tests: the minimal inputs of the faults the fuzzing found (docs/RELIABILITY.md).
