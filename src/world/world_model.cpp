@@ -128,6 +128,9 @@ WorldModel WorldModel::fromScenario(const Scenario& scenario, const WorldParams&
   w.warnings_ = scenario.warnings;
   StageTimer timer(w.timings_);
   const double res_o = octreeResolution(params, g);
+  const bool uses_columns = !scenario.buildings_path.empty() || params.build_octree;
+  if (const std::string problem = columnRasterProblem(g, res_o); uses_columns && !problem.empty())
+    throw ScenarioError(scenario.file + ": key 'grid': " + problem + " (WorldParams::octree_resolution_m)");
 
   if (!scenario.heights_path.empty())
   {
@@ -155,6 +158,8 @@ WorldModel WorldModel::fromScenario(const Scenario& scenario, const WorldParams&
     {
       tree = readOctomapFile(path);
       timer.lap("read octomap");
+      if (const std::string problem = columnRasterProblem(g, tree->getResolution()); !have_heights && !problem.empty())
+        throw ScenarioError(path + ": " + problem + " for the grid of " + scenario.file);
       const double low = lowestOccupiedZ(*tree);
       w.ground_z_ = std::isnan(params.ground_z_m) ? (std::isnan(low) ? 0.0 : low) : params.ground_z_m;
     }
@@ -230,7 +235,8 @@ bool WorldModel::fromOctomap(const octomap::OcTree& tree, const GridGeometry& ge
                              WorldModel& out)
 {
   if (geometry.nx <= 0 || geometry.ny <= 0 || !(geometry.resolution > 0.0) ||
-      !(params.projection_min_cover > 0.0 && params.projection_min_cover <= 1.0))
+      !(params.projection_min_cover > 0.0 && params.projection_min_cover <= 1.0) ||
+      !columnRasterProblem(geometry, tree.getResolution()).empty())
     return false;
   WorldModel w;
   w.scenario_.name = "octomap";
@@ -281,10 +287,26 @@ void WorldModel::finish()
   // one; snap the origin ourselves so both extents are exact multiples and nx, ny are kept.
   const double x0 = g.resolution * std::round(g.origin_x / g.resolution);
   const double y0 = g.resolution * std::round(g.origin_y / g.resolution);
-  grid->setSize(static_cast<float>(x0), static_cast<float>(x0 + g.width()), static_cast<float>(y0),
-                static_cast<float>(y0 + g.height()), static_cast<float>(g.resolution), 1.0f);
+  // MRPT keeps float extents: far from 0 with small cells they cannot tell the cells apart. Checked here, as MRPT's
+  // own assertion would be (with a slow backtrace).
+  const float fx0 = static_cast<float>(x0), fx1 = static_cast<float>(x0 + g.width());
+  const float fy0 = static_cast<float>(y0), fy1 = static_cast<float>(y0 + g.height());
+  const float fres = static_cast<float>(g.resolution);
+  if (!(fx1 > fx0 && fy1 > fy0) || std::lround((fx1 - fx0) / fres) != g.nx || std::lround((fy1 - fy0) / fres) != g.ny)
+    throw ScenarioError(scenario_.file + ": key 'grid': " + std::to_string(g.nx) + " x " + std::to_string(g.ny) +
+                        " cells of " + std::to_string(g.resolution) + " m at origin (" + std::to_string(g.origin_x) +
+                        ", " + std::to_string(g.origin_y) + ") do not fit MRPT's float grid extents");
+  try
+  {
+    grid->setSize(static_cast<float>(x0), static_cast<float>(x0 + g.width()), static_cast<float>(y0),
+                  static_cast<float>(y0 + g.height()), static_cast<float>(g.resolution), 1.0f);
+  }
+  catch (const std::exception& e)  // MRPT's own checks, e.g. extents that float cannot tell apart far from 0
+  {
+    throw ScenarioError(scenario_.file + ": key 'grid': MRPT cannot make this grid: " + e.what());
+  }
   if (static_cast<int>(grid->getSizeX()) != g.nx || static_cast<int>(grid->getSizeY()) != g.ny)
-    throw std::runtime_error("WorldModel: MRPT grid is " + std::to_string(grid->getSizeX()) + " x " +
+    throw ScenarioError(scenario_.file + ": key 'grid': MRPT grid is " + std::to_string(grid->getSizeX()) + " x " +
                              std::to_string(grid->getSizeY()) + " cells, expected " + std::to_string(g.nx) + " x " +
                              std::to_string(g.ny));
   for (int j = 0; j < g.ny; ++j)
