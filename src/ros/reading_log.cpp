@@ -3,6 +3,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -29,6 +30,31 @@ double parseDouble(const std::string& s, const std::string& where)
     throw std::runtime_error(where + ": '" + s + "' is not a number");
   return v;
 }
+/** @brief Shorten the file to its last newline; @return the bytes removed. */
+std::size_t cutIncompleteLastLine(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in)
+    return 0;  // open() reports the error
+  const std::streamoff size = in.tellg();
+  std::streamoff keep = size;
+  char c = '\n';
+  while (keep > 0)
+  {
+    in.seekg(keep - 1);
+    if (!in.get(c) || c == '\n')
+      break;
+    --keep;
+  }
+  in.close();
+  if (keep == size)
+    return 0;
+  std::error_code ec;
+  std::filesystem::resize_file(path, static_cast<std::uintmax_t>(keep), ec);
+  if (ec)
+    throw std::runtime_error("reading log " + path + ": cannot cut its incomplete last line: " + ec.message());
+  return static_cast<std::size_t>(size - keep);
+}
 }  // namespace
 
 ReadingLog::~ReadingLog()
@@ -36,7 +62,7 @@ ReadingLog::~ReadingLog()
   close();
 }
 
-void ReadingLog::open(const std::string& path)
+std::size_t ReadingLog::open(const std::string& path)
 {
   close();
   namespace fs = std::filesystem;
@@ -45,6 +71,7 @@ void ReadingLog::open(const std::string& path)
   if (p.has_parent_path())
     fs::create_directories(p.parent_path(), ec);
   const bool fresh = !fs::exists(p, ec) || fs::file_size(p, ec) == 0;
+  const std::size_t cut = fresh ? 0 : cutIncompleteLastLine(path);
   file_ = std::fopen(path.c_str(), "a");
   if (file_ == nullptr)
     throw std::runtime_error("reading log " + path + ": cannot open for appending: " + std::strerror(errno));
@@ -54,6 +81,7 @@ void ReadingLog::open(const std::string& path)
     std::fputs(kHeader, file_);
     std::fflush(file_);
   }
+  return cut;
 }
 
 void ReadingLog::close()
@@ -100,9 +128,15 @@ LogContents ReadingLog::read(const std::string& path)
   while (std::getline(in, line))
   {
     ++lineno;
+    const std::string where = path + ":" + std::to_string(lineno);
+    if (in.eof() && !line.empty())
+    {
+      // getline() hit the end before a newline: the writer died mid-line (every event is written with its newline).
+      out.truncated_tail = where + ": incomplete last line '" + line.substr(0, 60) + "' skipped";
+      break;
+    }
     if (!line.empty() && line.back() == '\r')
       line.pop_back();
-    const std::string where = path + ":" + std::to_string(lineno);
     if (line.empty())
       continue;
     if (line[0] == '#')

@@ -99,3 +99,46 @@ TEST(ReadingLog, FormatOneMarksAndBadCountsAreParsedOrNamed)
     EXPECT_NE(std::string(e.what()).find(path + ":2"), std::string::npos) << e.what();
   }
 }
+
+TEST(ReadingLog, IncompleteLastLineIsSkippedAndNamed)
+{
+  const std::string path = tempPath("cut.csv");
+  {
+    std::ofstream out(path);
+    // The last reading parses ("-6" is a number) but lost its newline and the end of its variance mid-write.
+    out << "# ajl-reading-log/2\nR,1,2,3,-60,nan\nU,1\nR,2,4,5,-61,1.5\nR,3,6,7,-62,-6";
+  }
+  const ajl::LogContents c = ReadingLog::read(path);
+  ASSERT_EQ(c.events.size(), 3u);
+  EXPECT_EQ(c.events[2].reading.rss_dbm, -61.0);
+  EXPECT_NE(c.truncated_tail.find(path + ":5"), std::string::npos) << c.truncated_tail;
+  EXPECT_NE(c.truncated_tail.find("incomplete last line"), std::string::npos) << c.truncated_tail;
+
+  {
+    std::ofstream out(path);
+    out << "R,1,2,3,-60,nan\nU,1\n";
+  }
+  const ajl::LogContents whole = ReadingLog::read(path);
+  EXPECT_EQ(whole.events.size(), 2u);
+  EXPECT_TRUE(whole.truncated_tail.empty()) << whole.truncated_tail;
+}
+
+TEST(ReadingLog, OpenCutsAnIncompleteLastLineSoAppendedEventsStayWhole)
+{
+  const std::string path = tempPath("cut_append.csv");
+  {
+    std::ofstream out(path);
+    out << "# ajl-reading-log/2\nR,1,2,3,-60,nan\nR,2,4";
+  }
+  {
+    ReadingLog log;
+    EXPECT_EQ(log.open(path), std::string("R,2,4").size());
+    EXPECT_TRUE(log.append(reading(9.0, -50.0)));
+  }
+  const ajl::LogContents c = ReadingLog::read(path);
+  EXPECT_TRUE(c.truncated_tail.empty()) << c.truncated_tail;
+  ASSERT_EQ(c.events.size(), 2u);
+  EXPECT_EQ(c.events[1].reading.x, 9.0);
+  ReadingLog again;
+  EXPECT_EQ(again.open(path), 0u);  // a file ending in a newline is left alone
+}

@@ -33,6 +33,9 @@ struct LogContents
 {
   std::vector<LogEvent> events;
   std::map<std::string, std::string> state;
+  /** @brief Non-empty when the last line had no newline (a crash or power cut mid-write): that line was skipped and
+   *         this says which ("file:line: ..."). */
+  std::string truncated_tail;
 };
 
 /**
@@ -53,9 +56,13 @@ public:
 
   /**
    * @brief Open (append) the log file, creating it and its directory when missing; writes the header to a new file.
+   *
+   * An incomplete last line (no newline: the process died mid-write) is cut off first, so the next event starts on
+   * a line of its own; read() skips such a line the same way.
+   * @return the bytes cut off (0 when the file ended with a newline)
    * @throw std::runtime_error naming the path when it cannot be opened
    */
-  void open(const std::string& path);
+  std::size_t open(const std::string& path);
   bool isOpen() const { return file_ != nullptr; }
   const std::string& path() const { return path_; }
   void close();
@@ -67,8 +74,9 @@ public:
   /** @brief One event as its log line (no newline). */
   static std::string format(const LogEvent& event);
   /**
-   * @brief Read a log or save file.
-   * @throw std::runtime_error naming the file and line on a missing file or a malformed line
+   * @brief Read a log or save file. A last line without a newline is incomplete (even when it parses, a field may
+   *        be cut short): it is skipped and named in LogContents::truncated_tail.
+   * @throw std::runtime_error naming the file and line on a missing file or a malformed (complete) line
    */
   static LogContents read(const std::string& path);
   /**
