@@ -39,6 +39,15 @@ batching: queued
 # Subscriber queue of readings: holds the readings that arrive while the callback thread is busy (a service call, a tf2
 # wait) [messages]. Range: >= 1. Default 10000.
 reading_queue_size: 10000
+# Readings stamped longer ago than this are refused (counted in rejected_stamp): a bag played without --clock and
+# use_sim_time, a receiver with a wrong clock; .inf = no check [s]. Range: >= 0.0 or .inf. Default 300.0.
+max_reading_age: 300.0
+# Readings stamped further than this ahead of now are refused (rejected_stamp): clock skew between machines beyond
+# this; .inf = no check [s]. Range: >= 0.0 or .inf. Default 5.0.
+max_reading_future: 5.0
+# A reading bit-identical (stamp, map position, value, variance) to one of the last this many accepted ones is refused
+# (rejected_duplicate): a bag played twice; 0 = no check [readings]. Range: >= 0. Default 100000.
+duplicate_window: 100000
 # ~status and /diagnostics report p95 and max update time over this many updates [updates]. Range: >= 1. Default 100.
 timing_window: 100
 # /diagnostics WARN when more accepted readings than this wait in the node's queue for an update [readings]. Range: >=

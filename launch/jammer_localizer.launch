@@ -15,6 +15,7 @@
   <arg name="reading_log" default=""/>
   <arg name="resume_from" default=""/>
   <arg name="single_process" default="false"/>
+  <arg name="respawn" default="false" doc="restart a crashed localizer node from its reading log (localizer.launch)"/>
 
   <node pkg="active_jammer_localization" type="map_publisher" name="map_publisher" output="screen"
         clear_params="true" required="true">
@@ -37,5 +38,6 @@
     <arg name="reading_log" value="$(arg reading_log)"/>
     <arg name="resume_from" value="$(arg resume_from)"/>
     <arg name="single_process" value="$(arg single_process)"/>
+    <arg name="respawn" value="$(arg respawn)"/>
   </include>
 </launch>

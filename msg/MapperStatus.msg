@@ -1,12 +1,17 @@
 # gp_mapper's reading counters and timings (topic ~status: after every reading, every update and at 1 Hz).
-# Invariants: received == accepted + rejected_nonfinite + rejected_off_map + rejected_transform at every message;
+# Invariants: received == accepted + rejected and rejected == the sum of the rejected_* counters at every message;
 # with the reading log on, logged == accepted; once the node is quiet, readings == accepted and queued == 0.
 std_msgs/Header header
 uint32 received               # reading messages received
 uint32 accepted               # passed the checks (finite, on the map, transformable); logged and queued for the model
-uint32 rejected_nonfinite     # NaN/inf position, rss_dbm or variance (warned, counted)
-uint32 rejected_off_map       # position outside the grid (warned, counted)
-uint32 rejected_transform     # no tf2 transform from the reading's frame into the map frame (warned, counted)
+uint32 rejected               # refused readings, all reasons (the rejected_* counters below; each warned, throttled)
+uint32 rejected_nonfinite     # NaN/inf position or rss_dbm, or |rss_dbm| > 1000
+uint32 rejected_variance      # negative or infinite variance (0 and NaN mean "not reported" and are accepted)
+uint32 rejected_off_map       # position outside the grid
+uint32 rejected_transform     # no tf2 transform from the reading's frame into the map frame
+uint32 rejected_stamp         # stamp older than ~max_reading_age or further than ~max_reading_future ahead of now
+uint32 rejected_duplicate     # bit-identical to an accepted reading (a bag played twice; ~duplicate_window)
+uint32 variance_not_reported  # accepted readings without a variance (0 or NaN): the model's nominal noise is used
 uint32 logged                 # accepted readings written (and flushed) to the reading log (0 when it is off)
 uint32 queued                 # accepted readings in the node's queue, not yet in the model
 uint32 outside_feasible       # readings in the model whose cell is an obstacle/courtyard (not in F)

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -130,6 +131,9 @@ bool GpMapperNode::loadParams()
     max_wait_s_ = r.get<double>("max_wait");
     fixed_batches_ = r.get<std::string>("batching") == "fixed";
     reading_queue_size_ = r.get<int>("reading_queue_size");
+    max_reading_age_s_ = r.get<double>("max_reading_age");
+    max_reading_future_s_ = r.get<double>("max_reading_future");
+    duplicate_window_ = r.get<int>("duplicate_window");
     timing_window_ = r.get<int>("timing_window");
     diag_queue_warn_ = r.get<int>("diag_queue_warn");
     diag_update_warn_s_ = r.get<double>("diag_update_warn");
@@ -197,12 +201,19 @@ bool GpMapperNode::initialize()
     std::lock_guard<std::mutex> model(model_mutex_);
     std::lock_guard<std::mutex> queue(queue_mutex_);
     resetModel();
-    if (!resume_from_.empty())
+    const bool same_file = !resume_from_.empty() && resume_from_ == reading_log_path_;
+    std::error_code ec;
+    if (same_file && !std::filesystem::exists(resume_from_, ec))
+      // respawn="true" with resume_from = the node's own log: the first start has nothing to resume yet.
+      ROS_INFO_STREAM(pnh_.getNamespace() << ": resume_from " << resume_from_
+                                          << " (the reading log) does not exist yet: starting empty");
+    else if (!resume_from_.empty())
       replay(resume_from_, false);
     if (log_readings_)
     {
-      const bool same_file = !resume_from_.empty() && resume_from_ == reading_log_path_;
-      log_.open(reading_log_path_);
+      if (const std::size_t cut = log_.open(reading_log_path_); cut > 0)
+        ROS_WARN_STREAM(pnh_.getNamespace() << ": reading log " << reading_log_path_ << ": cut an incomplete last line ("
+                                            << cut << " bytes, written when the node died); the rest is kept");
       if (!same_file)
       {
         // A new session in an existing log starts with a reset mark; a resumed one repeats what it replayed.
@@ -263,6 +274,7 @@ void GpMapperNode::resetModel()
   newest_stamp_ = ros::Time();
   queue_.clear();
   events_.clear();
+  duplicates_ = DuplicateReadingFilter(static_cast<std::size_t>(duplicate_window_));
   in_model_since_update_ = 0;
   update_ms_.clear();
   fit_failure_streak_ = 0;
@@ -301,48 +313,93 @@ bool GpMapperNode::toMapFrame(const RssReading& msg, double& x, double& y, std::
   }
 }
 
+std::string GpMapperNode::stampProblem(const ros::Time& stamp, const ros::Time& now) const
+{
+  if (stamp.isZero() || now.isZero())
+    return "";  // no stamp (receipt time is used), or sim time before the first /clock message
+  const double age = (now - stamp).toSec();
+  std::ostringstream why;
+  if (age > max_reading_age_s_)
+    why << "stamped " << age << " s ago (max_reading_age " << max_reading_age_s_
+        << " s; play bags with --clock and use_sim_time)";
+  else if (-age > max_reading_future_s_)
+    why << "stamped " << -age << " s in the future (max_reading_future " << max_reading_future_s_
+        << " s; are the clocks of the machines synchronised?)";
+  return why.str();
+}
+
 void GpMapperNode::readingCallback(const RssReadingConstPtr& msg)
 {
+  const ros::Time now = ros::Time::now();
+  const std::string stamp_problem = stampProblem(msg->header.stamp, now);
   // The tf2 wait (at most tf_timeout) happens before the lock: the worker and the services never wait for it.
   double x = 0.0, y = 0.0;
   std::string why;
-  const bool transformed = toMapFrame(*msg, x, y, why);
+  const bool transformed = stamp_problem.empty() && toMapFrame(*msg, x, y, why);
   world::Reading r;
   r.x = x;
   r.y = y;
   r.rss_dbm = msg->rss_dbm;
-  // 0 = "not reported" (nominal noise); negative or inf values are rejected by the check.
-  r.variance = msg->variance == 0.0 ? std::numeric_limits<double>::quiet_NaN() : msg->variance;
-  const ros::Time stamp = msg->header.stamp.isZero() ? ros::Time::now() : msg->header.stamp;
+  // 0 or NaN = "not reported" (nominal noise, RssReading.msg); negative or inf values are refused below.
+  const bool variance_reported = msg->variance != 0.0 && !std::isnan(msg->variance);
+  r.variance = variance_reported ? msg->variance : std::numeric_limits<double>::quiet_NaN();
+  const ros::Time stamp = msg->header.stamp.isZero() ? now : msg->header.stamp;
   r.time = stamp.toSec();
   {
     std::lock_guard<std::mutex> lock(queue_mutex_);
     ++status_.received;
-    if (!transformed)
+    const world::ReadingValidity validity =
+        transformed ? world::checkReading(r, world_.geometry()) : world::ReadingValidity::kValid;
+    std::uint32_t* rejected = nullptr;  // the counter of the reason, when refused
+    std::ostringstream reason;
+    if (!stamp_problem.empty())
     {
-      ++status_.rejected_transform;
-      ROS_WARN_STREAM_THROTTLE(1.0, pnh_.getNamespace() << ": reading in frame '" << msg->header.frame_id
-                                                        << "' rejected, no transform into " << frame_id_ << ": "
-                                                        << why << " (" << status_.rejected_transform << " so far)");
+      rejected = &status_.rejected_stamp;
+      reason << stamp_problem;
     }
-    else if (const world::ReadingValidity v = world::checkReading(r, world_.geometry());
-             v != world::ReadingValidity::kValid)
+    else if (!transformed)
     {
-      const bool off_map = v == world::ReadingValidity::kOffMap;
-      if (off_map)
-        ++status_.rejected_off_map;
-      else
-        ++status_.rejected_nonfinite;
-      ROS_WARN_STREAM_THROTTLE(1.0, pnh_.getNamespace()
-                                        << ": reading (" << x << ", " << y << ") = " << msg->rss_dbm
-                                        << " dBm, variance " << msg->variance << " rejected: "
-                                        << (off_map ? "outside the grid" : "NaN/inf value or invalid variance")
-                                        << " (" << status_.rejected_off_map << " off map, "
-                                        << status_.rejected_nonfinite << " non-finite so far)");
+      rejected = &status_.rejected_transform;
+      reason << "frame '" << msg->header.frame_id << "' has no transform into " << frame_id_ << ": " << why;
+    }
+    else if (variance_reported && !(msg->variance > 0.0 && std::isfinite(msg->variance)))
+    {
+      rejected = &status_.rejected_variance;
+      reason << "variance " << msg->variance << " (must be > 0 and finite; 0 or NaN = not reported)";
+    }
+    else if (validity == world::ReadingValidity::kOffMap)
+    {
+      rejected = &status_.rejected_off_map;
+      reason << "outside the grid";
+    }
+    else if (validity != world::ReadingValidity::kValid)
+    {
+      rejected = &status_.rejected_nonfinite;
+      reason << "NaN/inf position or value, or |value| > " << world::kMaxAbsDbm << " dBm";
+    }
+    else if (duplicates_.contains(r))
+    {
+      rejected = &status_.rejected_duplicate;
+      reason << "the same stamp, position and value as an accepted reading (a bag played twice?)";
+    }
+    if (rejected != nullptr)
+    {
+      ++*rejected;
+      ++status_.rejected;
+      ROS_WARN_STREAM_THROTTLE(1.0, pnh_.getNamespace() << ": reading (" << msg->position.x << ", " << msg->position.y
+                                                        << ") in '" << msg->header.frame_id << "' = " << msg->rss_dbm
+                                                        << " dBm rejected: " << reason.str() << " (" << *rejected
+                                                        << " for this reason, " << status_.rejected
+                                                        << " rejected of " << status_.received << " so far)");
     }
     else
     {
       ++status_.accepted;
+      if (!variance_reported)
+        ++status_.variance_not_reported;
+      if (std::isnan(msg->variance))
+        ROS_WARN_STREAM_ONCE(pnh_.getNamespace() << ": a reading with variance NaN was read as 'not reported' (the "
+                                                 << "model's nominal noise); send 0 for that (RssReading.msg)");
       if (recordReading(r, true))
         ++status_.logged;
       queue_.push_back(Queued{r, stamp, Clock::now()});
@@ -357,6 +414,7 @@ bool GpMapperNode::recordReading(const world::Reading& r, bool log)
 {
   LogEvent e{LogEvent::Type::kReading, r};
   events_.push_back(e);
+  duplicates_.insert(r);
   return log && log_.append(e);
 }
 
@@ -669,6 +727,9 @@ void GpMapperNode::workerLoop()
 void GpMapperNode::replay(const std::string& path, bool log_events)
 {
   const LogContents contents = ReadingLog::read(path);
+  if (!contents.truncated_tail.empty())
+    ROS_WARN_STREAM(pnh_.getNamespace() << ": " << contents.truncated_tail
+                                        << " (the node died while writing it); the rest is kept");
   const std::vector<LogEvent> events = ReadingLog::sinceLastReset(contents.events);
   resetModel();
   // Readings wait in `waiting` until an update mark takes them (the oldest first, as many as the mark says); the
@@ -792,9 +853,14 @@ void GpMapperNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
     stat.mergeSummary(DiagnosticStatus::ERROR, "the last update failed: " + error);
   stat.add("received", s.received);
   stat.add("accepted", s.accepted);
+  stat.add("rejected", s.rejected);
   stat.add("rejected_nonfinite", s.rejected_nonfinite);
+  stat.add("rejected_variance", s.rejected_variance);
   stat.add("rejected_off_map", s.rejected_off_map);
   stat.add("rejected_transform", s.rejected_transform);
+  stat.add("rejected_stamp", s.rejected_stamp);
+  stat.add("rejected_duplicate", s.rejected_duplicate);
+  stat.add("variance_not_reported", s.variance_not_reported);
   stat.add("logged", s.logged);
   stat.add("queued", s.queued);
   stat.add("in_model", s.readings);

@@ -142,6 +142,26 @@ std::vector<ParamSpec> buildTable()
           .def(10000)
           .atLeast(1)
           .unit("messages"),
+      Spec("max_reading_age", kGpMapper, kDouble,
+           "Readings stamped longer ago than this are refused (counted in rejected_stamp): a bag played without "
+           "--clock and use_sim_time, a receiver with a wrong clock; .inf = no check")
+          .def(300.0)
+          .atLeast(0.0)
+          .inf()
+          .unit("s"),
+      Spec("max_reading_future", kGpMapper, kDouble,
+           "Readings stamped further than this ahead of now are refused (rejected_stamp): clock skew between "
+           "machines beyond this; .inf = no check")
+          .def(5.0)
+          .atLeast(0.0)
+          .inf()
+          .unit("s"),
+      Spec("duplicate_window", kGpMapper, kInt,
+           "A reading bit-identical (stamp, map position, value, variance) to one of the last this many accepted "
+           "ones is refused (rejected_duplicate): a bag played twice; 0 = no check")
+          .def(100000)
+          .atLeast(0)
+          .unit("readings"),
       Spec("timing_window", kGpMapper, kInt, "~status and /diagnostics report p95 and max update time over this many updates")
           .def(100)
           .atLeast(1)

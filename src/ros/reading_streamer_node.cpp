@@ -142,6 +142,27 @@ int ReadingStreamerNode::run()
                                                   : std::string(", readings in the map frame")));
   const std::string map_frame = world_.scenario().frame_id.empty() ? "map" : world_.scenario().frame_id;
   std::normal_distribution<double> jitter(0.0, tf_jitter_m_);
+  auto sendPose = [&](double x, double y, const ros::Time& stamp) {
+    geometry_msgs::TransformStamped t;
+    t.header.stamp = stamp;
+    t.header.frame_id = map_frame;
+    t.child_frame_id = base_frame_;
+    t.transform.translation.x = x;
+    t.transform.translation.y = y;
+    t.transform.rotation.w = 1.0;
+    tf_broadcaster_->sendTransform(t);
+  };
+  if (use_tf_)
+  {
+    // The start pose for 1 s first: the readings subscription can be up before the mapper's tf2 listener is
+    // connected to /tf, and a reading older than the listener's first transform can never be transformed.
+    const world::Cell a = world_.feasibleSet().cell(static_cast<std::size_t>(agent_));
+    for (int k = 0; k < 20 && ros::ok(); ++k)
+    {
+      sendPose(world_.geometry().centerX(a.i), world_.geometry().centerY(a.j), ros::Time::now());
+      ros::WallDuration(0.05).sleep();
+    }
+  }
   const long total = std::lround(rate_hz_ * duration_s_);
   std::vector<std::pair<int, std::uint32_t>> rss_by_minute;  // (minute, kB)
   std::uint32_t sent = 0;
@@ -159,14 +180,9 @@ int ReadingStreamerNode::run()
     const ros::Time stamp = ros::Time::now();
     if (use_tf_)
     {
-      geometry_msgs::TransformStamped t;
-      t.header.stamp = stamp;
-      t.header.frame_id = map_frame;
-      t.child_frame_id = base_frame_;
-      t.transform.translation.x = x + (tf_jitter_m_ > 0.0 ? jitter(rng_) : 0.0);
-      t.transform.translation.y = y + (tf_jitter_m_ > 0.0 ? jitter(rng_) : 0.0);
-      t.transform.rotation.w = 1.0;
-      tf_broadcaster_->sendTransform(t);
+      const double jx = tf_jitter_m_ > 0.0 ? jitter(rng_) : 0.0;
+      const double jy = tf_jitter_m_ > 0.0 ? jitter(rng_) : 0.0;
+      sendPose(x + jx, y + jy, stamp);
       r.x = 0.0;  // at the robot frame's origin: gp_mapper transforms it
       r.y = 0.0;
     }
@@ -214,7 +230,7 @@ int ReadingStreamerNode::run()
     for (const auto& u : update_ms_)
       times.add(u.second);
   }
-  const std::uint32_t rejected = s->rejected_nonfinite + s->rejected_off_map + s->rejected_transform;
+  const std::uint32_t rejected = s->rejected;
   const bool log_on = !s->reading_log.empty();
   std::ostringstream problems;
   if (s->received != sent)
@@ -230,10 +246,12 @@ int ReadingStreamerNode::run()
               sent / std::max(streamed_s, 1e-9), rate_hz_,
               use_tf_ ? ("tf2 jitter " + std::to_string(tf_jitter_m_) + " m").c_str() : "map frame",
               world_.scenario().name.c_str());
-  std::printf("  mapper after %.1f s quiet: received %u, accepted %u, rejected %u (non-finite %u, off map %u, "
-              "transform %u), logged %u, in model %u, queued %u, updates %u, refits %u, fit failures %u\n",
-              quiet_s, s->received, s->accepted, rejected, s->rejected_nonfinite, s->rejected_off_map,
-              s->rejected_transform, s->logged, s->readings, s->queued, s->updates, s->refits, s->fit_failures);
+  std::printf("  mapper after %.1f s quiet: received %u, accepted %u, rejected %u (non-finite %u, variance %u, off map "
+              "%u, transform %u, stamp %u, duplicate %u), logged %u, in model %u, queued %u, updates %u, refits %u, "
+              "fit failures %u\n",
+              quiet_s, s->received, s->accepted, rejected, s->rejected_nonfinite, s->rejected_variance,
+              s->rejected_off_map, s->rejected_transform, s->rejected_stamp, s->rejected_duplicate, s->logged,
+              s->readings, s->queued, s->updates, s->refits, s->fit_failures);
   std::printf("  dropped: %ld\n", static_cast<long>(sent) - static_cast<long>(s->received));
   std::printf("  update time [ms] over the %zu updates seen (of %u): p50 %.1f  p95 %.1f  max %.1f\n", times.size(),
               s->updates, times.percentile(0.5), times.percentile(0.95), times.max());

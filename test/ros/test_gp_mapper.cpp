@@ -14,13 +14,17 @@
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iterator>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <random>
@@ -36,39 +40,11 @@ namespace ajl = active_jammer_localization;
 
 namespace
 {
-/** Keeps the latest message of a topic (the test spins asynchronously). */
-template <typename Msg>
-class Latest
-{
-public:
-  explicit Latest(const std::string& topic)
-  {
-    ros::NodeHandle nh;
-    sub_ = nh.subscribe<Msg>(topic, 10, [this](const typename Msg::ConstPtr& m) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      msg_ = m;
-      ++count_;
-    });
-  }
-  typename Msg::ConstPtr get() const
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return msg_;
-  }
-  long count() const
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return count_;
-  }
-
-private:
-  mutable std::mutex mutex_;
-  typename Msg::ConstPtr msg_;
-  long count_ = 0;
-  ros::Subscriber sub_;
-};
-
+using ajl_ros_test::call;
+using ajl_ros_test::expectSamePoses;
+using ajl_ros_test::Latest;
 using ajl_ros_test::waitUntil;
+using ajl_ros_test::waypointsOfUpdate;
 
 ajl::RssReading reading(double x, double y, double rss, const std::string& frame = "map", double variance = 2.5)
 {
@@ -138,38 +114,6 @@ struct Fixture
 
 Fixture* fx = nullptr;
 
-template <typename Srv>
-bool call(const std::string& name, Srv& srv)
-{
-  if (!ros::service::waitForService(name, ros::Duration(30.0)))
-    return false;
-  return ros::service::call(name, srv);
-}
-
-/** Next waypoints of a planner once it planned from gp_mapper update `update`. */
-bool waypointsOfUpdate(const std::string& planner, std::uint32_t update, ajl::NextWaypoints::Response& out)
-{
-  return waitUntil(
-      [&] {
-        ajl::NextWaypoints srv;
-        srv.request.replan = false;
-        if (!call(planner + "/next_waypoints", srv) || !srv.response.success)
-          return false;
-        out = srv.response;
-        return srv.response.update == update && !srv.response.waypoints.poses.empty();
-      },
-      40.0);
-}
-
-void expectSamePoses(const nav_msgs::Path& a, const nav_msgs::Path& b, const char* what)
-{
-  ASSERT_EQ(a.poses.size(), b.poses.size()) << what;
-  for (std::size_t k = 0; k < a.poses.size(); ++k)
-  {
-    EXPECT_DOUBLE_EQ(a.poses[k].pose.position.x, b.poses[k].pose.position.x) << what << " pose " << k;
-    EXPECT_DOUBLE_EQ(a.poses[k].pose.position.y, b.poses[k].pose.position.y) << what << " pose " << k;
-  }
-}
 }  // namespace
 
 TEST(GpMapper, RejectsBadReadingsCountsThemAndKeepsRunning)
@@ -196,6 +140,71 @@ TEST(GpMapper, RejectsBadReadingsCountsThemAndKeepsRunning)
   EXPECT_EQ(fx->status.get()->accepted, 35u);
   EXPECT_EQ(fx->status.get()->updates, 33u);  // min_batch 1, min_readings 3
   EXPECT_EQ(fx->status.get()->rejected_nonfinite, 2u);
+}
+
+TEST(GpMapper, RefusesStaleFutureDuplicatedAndBadVarianceReadings)
+{
+  const ajl::MapperStatus before = *fx->status.get();
+  ASSERT_GT(before.accepted, 0u) << "runs after the D0 of the test above";
+  ajl::RssReading old = reading(5.0, 1.0, -60.0);
+  old.header.stamp = ros::Time::now() - ros::Duration(1000.0);  // max_reading_age 300 s
+  ajl::RssReading ahead = reading(5.0, 1.0, -60.0);
+  ahead.header.stamp = ros::Time::now() + ros::Duration(60.0);  // max_reading_future 5 s
+  fx->pub.publish(old);
+  fx->pub.publish(ahead);
+  fx->pub.publish(reading(5.0, 1.0, -60.0, "map", -1.0));
+  fx->pub.publish(reading(5.0, 1.0, -60.0, "map", std::numeric_limits<double>::infinity()));
+  fx->pub.publish(fx->d0.front());  // accepted in the test above: a bag played twice
+  fx->pub.publish(fx->d0.back());
+  ASSERT_TRUE(waitUntil([&] { return fx->status.get()->received == before.received + 6; }, 30.0));
+  const ajl::MapperStatus s = *fx->status.get();
+  EXPECT_EQ(s.rejected_stamp, before.rejected_stamp + 2);
+  EXPECT_EQ(s.rejected_variance, before.rejected_variance + 2);
+  EXPECT_EQ(s.rejected_duplicate, before.rejected_duplicate + 2);
+  EXPECT_EQ(s.accepted, before.accepted);
+  EXPECT_EQ(s.rejected, s.rejected_nonfinite + s.rejected_variance + s.rejected_off_map + s.rejected_transform +
+                            s.rejected_stamp + s.rejected_duplicate);
+  EXPECT_EQ(s.received, s.accepted + s.rejected);
+
+  // NaN variance means "not reported" (RssReading.msg): accepted with the nominal noise, and counted.
+  const auto cell = fx->world.feasibleSet().cell(0);
+  ajl::RssReading unreported = reading(fx->world.geometry().centerX(cell.i), fx->world.geometry().centerY(cell.j),
+                                       fx->sim->expected(cell), "map", std::nan(""));
+  fx->pub.publish(unreported);
+  ASSERT_TRUE(waitUntil([&] { return fx->status.get()->readings == before.readings + 1; }, 30.0));
+  EXPECT_EQ(fx->status.get()->variance_not_reported, before.variance_not_reported + 1);
+  fx->d0.push_back(unreported);  // in the model now: the replays below send it again
+}
+
+TEST(GpMapper, AMissingScenarioIsAClearErrorNotACrash)
+{
+  const std::string dir = std::filesystem::read_symlink("/proc/self/exe").parent_path().string();
+  const std::string exe = dir + "/gp_mapper";
+  ASSERT_TRUE(std::filesystem::exists(exe)) << exe;
+  const std::string err = ::testing::TempDir() + "/ajl_test_gp_mapper_missing_scenario.err";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0)
+  {
+    const int fd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 2);
+    execl(exe.c_str(), exe.c_str(), "__name:=gp_mapper_missing_scenario", "_scenario:=/no/such/scenario_dir",
+          "_log_readings:=false", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int wstatus = 0;
+  const bool exited = waitUntil([&] { return waitpid(pid, &wstatus, WNOHANG) == pid; }, 60.0);
+  if (!exited)
+  {
+    kill(pid, SIGKILL);
+    waitpid(pid, &wstatus, 0);
+  }
+  ASSERT_TRUE(exited) << "gp_mapper kept running with a missing scenario";
+  ASSERT_TRUE(WIFEXITED(wstatus)) << "gp_mapper died of signal " << WTERMSIG(wstatus);
+  EXPECT_NE(WEXITSTATUS(wstatus), 0);
+  std::ifstream in(err);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("/no/such/scenario_dir"), std::string::npos) << text;
 }
 
 TEST(GpMapper, PublishesGridsWithExpectedSizesAndFrames)

@@ -28,8 +28,9 @@ public:
     status_sub_ = nh.subscribe<ajl::MapperStatus>("gp_mapper/status", 100000, [this](const ajl::MapperStatus::ConstPtr& s) {
       std::lock_guard<std::mutex> lock(mutex_);
       ++statuses_;
-      const std::uint32_t rejected = s->rejected_nonfinite + s->rejected_off_map + s->rejected_transform;
-      if (s->received != s->accepted + rejected || s->logged != s->accepted)
+      const std::uint32_t rejected = s->rejected_nonfinite + s->rejected_variance + s->rejected_off_map +
+                                     s->rejected_transform + s->rejected_stamp + s->rejected_duplicate;
+      if (s->received != s->accepted + rejected || s->rejected != rejected || s->logged != s->accepted)
       {
         ++violations_;
         std::ostringstream m;
@@ -108,7 +109,7 @@ TEST(Soak, NoReadingIsDropped)
   const ajl::MapperStatus s = *o.status_;
   EXPECT_TRUE(quiet) << "the mapper did not catch up: received " << s.received << " of " << sent << ", queued "
                      << s.queued;
-  const std::uint32_t rejected = s.rejected_nonfinite + s.rejected_off_map + s.rejected_transform;
+  const std::uint32_t rejected = s.rejected;
   EXPECT_EQ(static_cast<long>(s.received), sent) << "readings dropped before the callback";
   EXPECT_EQ(s.received, s.accepted + rejected);
   EXPECT_EQ(s.logged, s.accepted);

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "active_jammer_localization/localization/jammer_localizer.h"
+#include "active_jammer_localization/ros/duplicate_reading_filter.h"
 #include "active_jammer_localization/ros/localizer_conversions.h"
 #include "active_jammer_localization/ros/reading_log.h"
 #include "active_jammer_localization/ros/timing_window.h"
@@ -93,7 +94,10 @@ private:
   bool loadParams();
   /** @brief Reading position in the map frame. @return false (why set) when no transform is available */
   bool toMapFrame(const RssReading& msg, double& x, double& y, std::string& why) const;
-  /** @brief Remember an accepted reading: events (save), the reading log. Requires queue_mutex_. @return logged */
+  /** @brief Why a reading's stamp is refused (max_reading_age / max_reading_future); empty = accepted. */
+  std::string stampProblem(const ros::Time& stamp, const ros::Time& now) const;
+  /** @brief Remember an accepted reading: events (save), the reading log, the duplicate check. Requires
+   *         queue_mutex_. @return logged */
   bool recordReading(const world::Reading& reading, bool log);
   /** @brief addReading() of a batch into the model (readings_, best_rss_). Requires model_mutex_. */
   void addToModel(const std::vector<Queued>& batch);
@@ -145,6 +149,9 @@ private:
   double max_wait_s_ = 0.0;
   bool fixed_batches_ = false;          // batching: fixed
   int reading_queue_size_ = 0;
+  double max_reading_age_s_ = 0.0;      // .inf = no check
+  double max_reading_future_s_ = 0.0;   // .inf = no check
+  int duplicate_window_ = 0;            // 0 = no check
   int timing_window_ = 0;              // kept in update_ms_
   int diag_queue_warn_ = 0;
   double diag_update_warn_s_ = 0.0;
@@ -177,6 +184,7 @@ private:
   std::deque<Queued> queue_;
   std::vector<LogEvent> events_;          // since the last reset: what save writes (reading and update marks)
   ReadingLog log_;
+  DuplicateReadingFilter duplicates_;     // the accepted readings since the last reset (duplicate_window of them)
   MapperStatus status_;                   // counters; the model's are copied in after each update
   TimingWindow update_ms_;                // the last timing_window update times [ms]
   int fit_failure_streak_ = 0;            // consecutive refits that failed
