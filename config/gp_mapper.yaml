@@ -118,3 +118,6 @@ kappa: 2.0
 # stop_radius: 4.0
 # Stop rule: largest credible region radius [m]. Range: >= 0.0. Default: the profile's (best: 6.0).
 # stop_region: 6.0
+# Most jammer estimates the localizer reports per update (0 when every reading is at the floor). Range: >= 1. Default
+# 4.
+max_jammers: 4

@@ -8,6 +8,8 @@ Reads OUT/iterations.csv (and OUT/kappa_sweep.csv when present) and writes
   OUT/fig2_boe.png       BOE boxplots per iteration for every method, one panel per scenario, inset = last 30 iterations
   OUT/fig3_kappa.png     median BOE with IQR bars at the sweep iteration vs kappa (only with kappa_sweep.csv)
   OUT/fig_median.png     median BOE and SME (and theta when present) per iteration, with IQR bands
+  OUT/fig_multi.png      several jammers: median OSPA with IQR bands, and the share of trials that found every
+                         jammer within 3 m (found_3m = n_jammers), per iteration (only when iterations.csv has ospa_m)
 and prints Table 1 (markdown, last iteration) on stdout. Needs only python3 + matplotlib (Debian python3-matplotlib).
 """
 import csv
@@ -134,6 +136,45 @@ def fig_median(rows, out):
     plt.close(fig)
 
 
+def fig_multi(rows, out):
+    if not any(math.isfinite(num(r.get("ospa_m", "nan"))) for r in rows):
+        return
+    ospa = group(rows, "ospa_m")
+    found_all = {}
+    for r in rows:
+        nj, f = num(r.get("n_jammers", "nan")), num(r.get("found_3m", "nan"))
+        v = math.nan if not (math.isfinite(nj) and math.isfinite(f)) else float(f == nj)
+        found_all.setdefault(r["scenario"], {}).setdefault(r["method"], {}).setdefault(int(r["iteration"]), []).append(v)
+    scen = list(ospa)
+    fig, axes = plt.subplots(len(scen), 2, figsize=(10, 3.6 * len(scen)), squeeze=False)
+    for si, s in enumerate(scen):
+        ax, bx = axes[si, 0], axes[si, 1]
+        for m in ordered(list(ospa[s])):
+            it = sorted(ospa[s][m])
+            c = COLORS.get(m.split("@")[0], None)
+            ax.plot(it, [quantile(ospa[s][m][i], 0.5) for i in it], label=NAMES.get(m, m), color=c)
+            ax.fill_between(it, [quantile(ospa[s][m][i], 0.25) for i in it],
+                            [quantile(ospa[s][m][i], 0.75) for i in it], alpha=0.15, color=c)
+            share = []
+            for i in it:
+                v = [x for x in found_all[s][m][i] if math.isfinite(x)]
+                share.append(100.0 * sum(v) / len(v) if v else math.nan)
+            bx.plot(it, share, label=NAMES.get(m, m), color=c)
+        ax.set_title(f"{s}: OSPA (c = 20 m) median [IQR]")
+        ax.set_xlabel("BO iteration")
+        ax.set_ylabel("OSPA [m]")
+        ax.set_ylim(0, 21)
+        ax.legend(fontsize=7)
+        bx.set_title(f"{s}: every jammer found within 3 m")
+        bx.set_xlabel("BO iteration")
+        bx.set_ylabel("trials [%]")
+        bx.set_ylim(-2, 102)
+        bx.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig_multi.png"), dpi=110)
+    plt.close(fig)
+
+
 def fig3(out):
     path = os.path.join(out, "kappa_sweep.csv")
     if not os.path.exists(path):
@@ -192,6 +233,7 @@ def main(argv):
         return 2
     fig2(rows, out)
     fig_median(rows, out)
+    fig_multi(rows, out)
     fig3(out)
     print(table(rows))
     return 0

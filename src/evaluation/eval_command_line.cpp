@@ -188,7 +188,21 @@ cli::CommandLine commandLine()
          if (!(std::isfinite(v) && v > 0.0))
            throw cli::UsageError("--outlier-dof must be finite and > 0 (got " + cli::valueText(v) + ")");
        }),
-       described("Student-t degrees of freedom of the gate's weight", &LP::outlier_dof).c_str());
+       described("Student-t degrees of freedom of the gate's weight", &LP::outlier_dof).c_str())
+      ("max-jammers", po::value<int>()->value_name("K")->notifier(cli::atLeast("--max-jammers", 1)),
+       described("most jammer estimates reported per update", &LP::max_jammers).c_str())
+      ("peak-prominence", po::value<double>()->value_name("DB")->notifier(cli::atLeast("--peak-prominence", 0.0)),
+       described("a mean peak this far over its saddle is a separate candidate [dB]", &LP::peak_prominence_db).c_str())
+      ("peak-floor-margin", po::value<double>()->value_name("DB")->notifier(cli::atLeast("--peak-floor-margin", 0.0)),
+       described("a jammer's best reading lies this far above the floor [dB]", &LP::peak_floor_margin_db).c_str())
+      ("lobe-margin", po::value<double>()->value_name("DB")->notifier(cli::notNan("--lobe-margin")),
+       described("a weaker peak is a lobe unless this far above a stronger one's free-space envelope [dB]",
+                 &LP::lobe_margin_db).c_str())
+      ("lobe-ref-distance", po::value<double>()->value_name("M")->notifier([](const double& v) {
+         if (!(std::isfinite(v) && v > 0.0))
+           throw cli::UsageError("--lobe-ref-distance must be finite and > 0 metres (got " + cli::valueText(v) + ")");
+       }),
+       described("reference distance of the free-space envelope [m]", &LP::lobe_ref_distance_m).c_str());
 
   const Sensing sensing;
   cl.group("Sensing and receiver noise").add_options()
@@ -351,6 +365,11 @@ EvalOptions parseEvalArgs(const std::vector<std::string>& args)
   override(vm, "outlier-gate", p.outlier_gate);
   override(vm, "outlier-gate-db", p.outlier_gate_db);
   override(vm, "outlier-dof", p.outlier_dof);
+  override(vm, "max-jammers", p.max_jammers);
+  override(vm, "peak-prominence", p.peak_prominence_db);
+  override(vm, "peak-floor-margin", p.peak_floor_margin_db);
+  override(vm, "lobe-margin", p.lobe_margin_db);
+  override(vm, "lobe-ref-distance", p.lobe_ref_distance_m);
   Sensing& s = o.sensing;
   s.mode = sensingModeFromString(vm["sensing"].as<std::string>());
   override(vm, "reading-spacing", s.reading_spacing_m);

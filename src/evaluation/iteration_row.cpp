@@ -38,6 +38,21 @@ IterationColumn integerColumn(const char* name, T IterationRow::*member, bool re
           }};
 }
 
+/** A count held as a double so that an older file without the column reads as NaN. */
+IterationColumn countColumn(const char* name, double IterationRow::*member)
+{
+  return {name, false,
+          [member](const IterationRow& r) {
+            return std::isfinite(r.*member) ? std::to_string(static_cast<long long>(r.*member)) : std::string("nan");
+          },
+          [member](IterationRow& r, const std::string& text, const std::string& where) {
+            const double v = readNumber(text, where);
+            if (!std::isnan(v) && (!std::isfinite(v) || v != std::floor(v) || v < 0.0))
+              throw cli::UsageError(where + ": expected a count (integer >= 0) or nan, got '" + text + "'");
+            r.*member = v;
+          }};
+}
+
 IterationColumn fixedColumn(const char* name, double IterationRow::*member, int decimals, bool required)
 {
   return {name, required, [member, decimals](const IterationRow& r) { return formatFixed(r.*member, decimals); },
@@ -60,6 +75,11 @@ const std::vector<IterationColumn>& iterationColumns()
       fixedColumn("boe_m", &IterationRow::boe_m, 4, true),
       fixedColumn("path_m", &IterationRow::path_m, 4, true),
       fixedColumn("wall_ms", &IterationRow::wall_ms, 3, true),
+      // Several jammers, right after the nine (DESIGN.md).
+      countColumn("n_jammers", &IterationRow::n_jammers),
+      countColumn("n_estimates", &IterationRow::n_estimates),
+      fixedColumn("ospa_m", &IterationRow::ospa_m, 4, false),
+      countColumn("found_3m", &IterationRow::found_3m),
       // Extras.
       fixedColumn("theta_m", &IterationRow::theta_m, 4, false),
       {"kappa", false, [](const IterationRow& r) { return kappaText(r.kappa); },
@@ -72,8 +92,47 @@ const std::vector<IterationColumn>& iterationColumns()
       fixedColumn("acquisition_ms", &IterationRow::acquisition_ms, 3, false),
       fixedColumn("plan_ms", &IterationRow::plan_ms, 3, false),
       integerColumn("fit_failures", &IterationRow::fit_failures, false),
+      {"found_ids", false, [](const IterationRow& r) { return foundIdsText(r.found_ids); },
+       [](IterationRow& r, const std::string& text, const std::string& where) {
+         r.found_ids = parseFoundIds(text, where);
+       }},
   };
   return columns;
+}
+
+std::string foundIdsText(const std::optional<std::vector<int>>& ids)
+{
+  if (!ids)
+    return "nan";
+  if (ids->empty())
+    return "none";
+  std::string s;
+  for (int id : *ids)
+    s += (s.empty() ? "" : "+") + std::to_string(id);
+  return s;
+}
+
+std::optional<std::vector<int>> parseFoundIds(const std::string& text, const std::string& where)
+{
+  if (text == "nan")
+    return std::nullopt;
+  std::vector<int> ids;
+  if (text == "none")
+    return ids;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, '+'))
+  {
+    const bool digits = !item.empty() && item.size() <= 9 && item.find_first_not_of("0123456789") == std::string::npos;
+    if (!digits)
+      throw cli::UsageError(where + ": expected jammer indices joined by '+' (e.g. 0+2), none or nan, got '" + text +
+                            "'");
+    ids.push_back(std::stoi(item));
+  }
+  if (ids.empty() || text.back() == '+')
+    throw cli::UsageError(where + ": expected jammer indices joined by '+' (e.g. 0+2), none or nan, got '" + text +
+                          "'");
+  return ids;
 }
 
 std::string iterationsHeader()

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "active_jammer_localization/evaluation/assignment.h"
+
 namespace active_jammer_localization
 {
 namespace evaluation
@@ -26,6 +28,40 @@ double estimateError(const localization::Estimate& estimate, const std::vector<f
   if (!estimate.valid)
     return std::numeric_limits<double>::quiet_NaN();
   return nearestJammerDistance(jammers, estimate.x, estimate.y);
+}
+
+SetErrors setErrors(const std::vector<field::Jammer>& jammers, const std::vector<Eigen::Vector2d>& estimates,
+                    double cutoff_m, double found_radius_m)
+{
+  SetErrors out;
+  out.jammers = static_cast<int>(jammers.size());
+  out.estimates = static_cast<int>(estimates.size());
+  out.assigned.assign(jammers.size(), -1);
+  const int larger = std::max(out.jammers, out.estimates);
+  if (larger == 0)
+    return out;  // both empty: 0
+  Eigen::MatrixXd distance(out.jammers, out.estimates);
+  for (int i = 0; i < out.jammers; ++i)
+    for (int j = 0; j < out.estimates; ++j)
+    {
+      const field::Jammer& t = jammers[static_cast<std::size_t>(i)];
+      const Eigen::Vector2d& e = estimates[static_cast<std::size_t>(j)];
+      distance(i, j) = std::hypot(t.position[0] - e[0], t.position[1] - e[1]);
+    }
+  const Eigen::MatrixXd cut = distance.cwiseMin(cutoff_m);
+  out.assigned = optimalAssignment(cut);
+  double sum = cutoff_m * (larger - std::min(out.jammers, out.estimates));
+  for (int i = 0; i < out.jammers; ++i)
+  {
+    const int j = out.assigned[static_cast<std::size_t>(i)];
+    if (j < 0)
+      continue;
+    sum += cut(i, j);
+    if (distance(i, j) <= found_radius_m)
+      out.found.push_back(i);
+  }
+  out.ospa_m = sum / larger;
+  return out;
 }
 
 double quantile(std::vector<double> values, double q)

@@ -20,6 +20,22 @@ std::string cellText(const Quantiles& q, int decimals = 1)
   return formatFixed(q.median, decimals) + " [" + formatFixed(q.q25, decimals) + "–" + formatFixed(q.q75, decimals) +
          "]";
 }
+/** Method ranks in the paper's order: RIS, RM, A-UCB* (inf), A-UCB*, then anything else. */
+std::vector<int> paperMethodOrder(const RunOrder& order)
+{
+  const int n_methods = static_cast<int>(order.methods().size());
+  std::vector<int> rows;
+  for (const char* m : {"ris", "rm", "aucb_inf", "aucb"})
+  {
+    const int r = order.method(m);
+    if (r < n_methods)
+      rows.push_back(r);
+  }
+  for (int r = 0; r < n_methods; ++r)
+    if (std::find(rows.begin(), rows.end(), r) == rows.end())
+      rows.push_back(r);
+  return rows;
+}
 }  // namespace
 
 std::string methodDisplayName(const std::string& label)
@@ -39,19 +55,8 @@ std::string methodDisplayName(const std::string& label)
 
 void writeTable(std::ostream& o, const Summary& summary, const RunOrder& order, int iteration, int trials)
 {
-  const int n_methods = static_cast<int>(order.methods().size());
   const std::size_t n_scenarios = order.scenarios().size();
-  // Paper order: RIS, RM, A-UCB* (inf), A-UCB*, then anything else.
-  std::vector<int> rows;
-  for (const char* m : {"ris", "rm", "aucb_inf", "aucb"})
-  {
-    const int r = order.method(m);
-    if (r < n_methods)
-      rows.push_back(r);
-  }
-  for (int r = 0; r < n_methods; ++r)
-    if (std::find(rows.begin(), rows.end(), r) == rows.end())
-      rows.push_back(r);
+  const std::vector<int> rows = paperMethodOrder(order);
 
   std::vector<bool> has_theta(n_scenarios, false);
   for (const auto& kv : summary)
@@ -88,6 +93,92 @@ void writeTable(std::ostream& o, const Summary& summary, const RunOrder& order, 
     }
     o << "\n";
   }
+}
+
+bool hasSetColumns(const std::vector<IterationRow>& rows)
+{
+  return std::any_of(rows.begin(), rows.end(), [](const IterationRow& r) { return std::isfinite(r.ospa_m); });
+}
+
+void writeSetTable(std::ostream& o, const std::vector<IterationRow>& rows, const Summary& summary,
+                   const RunOrder& order, int iteration, int trials)
+{
+  std::map<std::string, double> jammers;  // per scenario (the same in every row)
+  for (const IterationRow& r : rows)
+    if (std::isfinite(r.n_jammers))
+      jammers[r.scenario] = r.n_jammers;
+  o << "Several jammers, iteration " << iteration << ", " << trials
+    << " trials: median [25%–75%] of the estimates, OSPA [m] (order 1, cutoff " << formatFixed(kOspaCutoffM, 0)
+    << " m, BOE positions) and found_3m (true jammers paired with an estimate within " << formatFixed(kFoundRadiusM, 0)
+    << " m); found all = share of trials with found_3m = jammers
+
+";
+  o << "| Scenario | jammers | Method | estimates | OSPA [m] | found_3m | found all |
+";
+  o << "|---|---|---|---|---|---|---|
+";
+  static const Quantiles kNone;
+  for (std::size_t s = 0; s < order.scenarios().size(); ++s)
+    for (int m : paperMethodOrder(order))
+    {
+      auto it = summary.find(SummaryKey{static_cast<int>(s), m, iteration});
+      if (it == summary.end())
+        continue;
+      auto get = [&](const char* metric) -> const Quantiles& {
+        return it->second.count(metric) ? it->second.at(metric) : kNone;
+      };
+      const auto n = jammers.find(order.scenarios()[s]);
+      const Quantiles& all = get("found_all");
+      o << "| " << order.scenarios()[s] << " | " << (n == jammers.end() ? "–" : formatFixed(n->second, 0)) << " | "
+        << methodDisplayName(order.methods()[m]) << " | " << cellText(get("n_estimates")) << " | "
+        << cellText(get("ospa_m")) << " | " << cellText(get("found_3m")) << " | "
+        << (all.count == 0 ? "–" : formatFixed(100.0 * all.median, 0) + " %") << " |\n";
+    }
+}
+
+void writeFirstFound(std::ostream& o, const std::vector<IterationRow>& rows, const RunOrder& order)
+{
+  // (scenario, method) -> trial -> jammer -> first iteration it was found.
+  std::map<std::pair<int, int>, std::map<int, std::map<int, int>>> first;
+  std::map<std::pair<int, int>, double> jammers;
+  for (const IterationRow& r : rows)
+  {
+    const std::pair<int, int> key{order.scenario(r.scenario), order.method(r.method)};
+    std::map<int, int>& trial = first[key][r.trial];
+    if (std::isfinite(r.n_jammers))
+      jammers[key] = r.n_jammers;
+    if (!r.found_ids)
+      continue;
+    for (int id : *r.found_ids)
+    {
+      auto at = trial.find(id);
+      if (at == trial.end() || r.iteration < at->second)
+        trial[id] = r.iteration;
+    }
+  }
+  o << "First found: the iteration at which a true jammer (index in the scenario's jammers: list) was first paired "
+       "with an estimate within "
+    << formatFixed(kFoundRadiusM, 0) << " m, median [25%–75%] over the trials that found it\n\n";
+  o << "| Scenario | Method | jammer | trials that found it | first found at iteration |\n";
+  o << "|---|---|---|---|---|\n";
+  for (std::size_t s = 0; s < order.scenarios().size(); ++s)
+    for (int m : paperMethodOrder(order))
+    {
+      const std::pair<int, int> key{static_cast<int>(s), m};
+      const auto trials = first.find(key);
+      const auto n = jammers.find(key);
+      if (trials == first.end() || n == jammers.end())
+        continue;
+      for (int id = 0; id < static_cast<int>(n->second); ++id)
+      {
+        std::vector<double> at;
+        for (const auto& t : trials->second)
+          if (t.second.count(id))
+            at.push_back(t.second.at(id));
+        o << "| " << order.scenarios()[s] << " | " << methodDisplayName(order.methods()[m]) << " | " << id << " | "
+          << at.size() << " / " << trials->second.size() << " | " << cellText(quantiles(at), 0) << " |\n";
+      }
+    }
 }
 
 void writeTiming(std::ostream& o, const std::vector<IterationRow>& rows, const RunOrder& order, double run_seconds,

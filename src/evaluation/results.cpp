@@ -77,6 +77,18 @@ void writeResults(const std::string& out_dir, const std::vector<IterationRow>& r
       o << "\n";
       writeTable(o, summary, order, kSecondTableIteration, static_cast<int>(trials.size()));
     }
+    if (hasSetColumns(rows))
+    {
+      o << "\n";
+      writeSetTable(o, rows, summary, order, last, static_cast<int>(trials.size()));
+      if (last > kSecondTableIteration)
+      {
+        o << "\n";
+        writeSetTable(o, rows, summary, order, kSecondTableIteration, static_cast<int>(trials.size()));
+      }
+      o << "\n";
+      writeFirstFound(o, rows, order);
+    }
   }
   if (isKappaSweep(order))
   {

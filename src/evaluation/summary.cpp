@@ -2,6 +2,8 @@
 #include "active_jammer_localization/evaluation/summary.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace active_jammer_localization
 {
@@ -14,6 +16,22 @@ const char* const kSweepTag = "@kappa=";
 int rankOf(const std::vector<std::string>& list, const std::string& item)
 {
   return static_cast<int>(std::find(list.begin(), list.end(), item) - list.begin());
+}
+
+/** The share of the finite values that are 1, as the median (q25, q75 NaN). */
+Quantiles shareOf(const std::vector<double>& values)
+{
+  Quantiles q;
+  q.q25 = q.q75 = std::numeric_limits<double>::quiet_NaN();
+  double ones = 0.0;
+  for (double v : values)
+    if (std::isfinite(v))
+    {
+      ++q.count;
+      ones += v == 1.0 ? 1.0 : 0.0;
+    }
+  q.median = q.count > 0 ? ones / q.count : std::numeric_limits<double>::quiet_NaN();
+  return q;
 }
 
 void addOnce(std::vector<std::string>& list, const std::string& item)
@@ -44,10 +62,23 @@ int RunOrder::method(const std::string& label) const
 
 const std::vector<SummaryMetric>& summaryMetrics()
 {
-  static const std::vector<SummaryMetric> metrics{{"sme_m", &IterationRow::sme_m},
-                                                  {"boe_m", &IterationRow::boe_m},
-                                                  {"theta_m", &IterationRow::theta_m},
-                                                  {"path_m", &IterationRow::path_m}};
+  auto field = [](double IterationRow::*member) { return [member](const IterationRow& r) { return r.*member; }; };
+  static const std::vector<SummaryMetric> metrics{
+      {"sme_m", field(&IterationRow::sme_m)},
+      {"boe_m", field(&IterationRow::boe_m)},
+      {"theta_m", field(&IterationRow::theta_m)},
+      {"path_m", field(&IterationRow::path_m)},
+      {"ospa_m", field(&IterationRow::ospa_m)},
+      {"n_estimates", field(&IterationRow::n_estimates)},
+      {"found_3m", field(&IterationRow::found_3m)},
+      {"found_all",
+       [](const IterationRow& r) {
+         if (std::isnan(r.found_3m) || std::isnan(r.n_jammers))
+           return std::numeric_limits<double>::quiet_NaN();
+         return r.found_3m == r.n_jammers ? 1.0 : 0.0;
+       },
+       true},
+  };
   return metrics;
 }
 
@@ -58,12 +89,15 @@ Summary summarize(const std::vector<IterationRow>& rows, const RunOrder& order)
   {
     auto& slot = values[SummaryKey{order.scenario(r.scenario), order.method(r.method), r.iteration}];
     for (const SummaryMetric& m : summaryMetrics())
-      slot[m.name].push_back(r.*m.value);
+      slot[m.name].push_back(m.value(r));
   }
   Summary out;
   for (const auto& kv : values)
-    for (const auto& mv : kv.second)
-      out[kv.first][mv.first] = quantiles(mv.second);
+    for (const SummaryMetric& m : summaryMetrics())
+    {
+      const std::vector<double>& v = kv.second.at(m.name);
+      out[kv.first][m.name] = m.share ? shareOf(v) : quantiles(v);
+    }
   return out;
 }
 

@@ -168,6 +168,15 @@ std::vector<IterationRow> TrialRunner::run(const TrialTask& task) const
     r.sme_m = roundFixed(estimateError(e.sme, jammers), 4);
     r.boe_m = roundFixed(estimateError(e.boe, jammers), 4);
     r.theta_m = roundFixed(estimateError(e.theta, jammers), 4);
+    std::vector<Eigen::Vector2d> boe;
+    for (const localization::JammerEstimate& j : e.jammers)
+      boe.emplace_back(j.boe.x, j.boe.y);
+    const SetErrors set = setErrors(jammers, boe);
+    r.n_jammers = set.jammers;
+    r.n_estimates = set.estimates;
+    r.ospa_m = roundFixed(set.ospa_m, 4);
+    r.found_3m = static_cast<double>(set.found.size());
+    r.found_ids = set.found;
     r.path_m = roundFixed(path_m, 4);
     r.wall_ms = roundFixed(wall_ms, 3);
     r.kappa = task.kappa;

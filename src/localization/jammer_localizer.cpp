@@ -64,6 +64,7 @@ JammerLocalizer::JammerLocalizer(const world::WorldModel& world, const Localizer
   , params_(validated(params))
   , features_(world.gpFeatures())
   , floor_(world.scenario().measurement.floor_dbm)
+  , peak_finder_(world.feasibleSet(), world.geometry(), params_, floor_)
   , strategy_rng_(params.seed * 2246822519u + 3u)
 {
   const world::FeasibleSet& F = world_.feasibleSet();
@@ -186,6 +187,7 @@ bool JammerLocalizer::update()
     wb[i] = p.scale;
     y_all_.push_back(p.y);
     cell_all_.push_back(p.cell);
+    gated_all_.push_back(p.gated);
     const int k = F.indexOf(p.cell);
     if (k >= 0)
       ++visits_[k];
@@ -235,22 +237,17 @@ void JammerLocalizer::computeEstimates()
   }
   if (variance.size() == mean.size() && sme >= 0)
   {
-    const Eigen::ArrayXd sigma = variance.array().sqrt();
-    const double beta = params_.region_beta;
-    const double lcb_max = (mean.array() - beta * sigma).maxCoeff();
-    double radius = 0.0, max_sigma = 0.0;
-    for (Eigen::Index k = 0; k < mean.size(); ++k)
-    {
-      if (mean[k] + beta * sigma[k] < lcb_max)
-        continue;
-      e.region.push_back(static_cast<int>(k));
-      const world::Cell& c = F.cell(static_cast<std::size_t>(k));
-      radius = std::max(radius, std::hypot(g.centerX(c.i) - e.sme.x, g.centerY(c.j) - e.sme.y));
-      max_sigma = std::max(max_sigma, sigma[k]);
-    }
-    e.region_radius_m = radius;
-    e.max_sigma_region_db = max_sigma;
+    CredibleRegion region = credibleRegion(F, g, mean, variance, params_.region_beta, e.sme.x, e.sme.y);
+    e.region = std::move(region.cells);
+    e.region_radius_m = region.radius_m;
+    e.max_sigma_region_db = region.max_sigma_db;
   }
+  std::vector<PeakReading> usable;
+  usable.reserve(y_all_.size());
+  for (std::size_t r = 0; r < y_all_.size(); ++r)
+    if (!gated_all_[r])
+      usable.push_back(PeakReading{cell_all_[r], y_all_[r]});
+  e.jammers = peak_finder_.find(mean, variance, usable, params_.region_beta);
   if (e.sme.valid)
   {
     sme_history_.push_back(e.sme.cell);

@@ -102,6 +102,7 @@ void validate(const LocalizerParams& p)
   require(p.exploit_radius_m >= 0.0 && p.region_beta >= 0.0, "exploit_radius_m, region_beta must be >= 0");
   require(p.local_every >= 0 && std::isfinite(p.local_radius_m) && p.local_radius_m >= 0.0 && p.local_patience >= 0,
           "local_every >= 0, local_radius_m finite and >= 0, local_patience >= 0");
+  PeakFinder::validate(p);
   require(p.stop_window >= 1 && p.stop_radius_m >= 0.0 && p.stop_region_m >= 0.0, "stop rule values");
 }
 

@@ -233,6 +233,10 @@ std::vector<ParamSpec> buildTable()
       Spec("stop_window", kGpMapper, kInt, "Stop rule: SME within stop_radius for this many updates").profile(10).atLeast(1),
       Spec("stop_radius", kGpMapper, kDouble, "Stop rule: SME radius").profile(4.0).atLeast(0.0).unit("m"),
       Spec("stop_region", kGpMapper, kDouble, "Stop rule: largest credible region radius").profile(6.0).atLeast(0.0).unit("m"),
+      Spec("max_jammers", kGpMapper, kInt,
+           "Most jammer estimates the localizer reports per update (0 when every reading is at the floor)")
+          .def(4)
+          .atLeast(1),
 
       // --- aucb_planner ---
       Spec("strategy", kAucbPlanner, kString,

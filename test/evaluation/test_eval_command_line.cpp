@@ -88,6 +88,23 @@ TEST(EvalCommandLine, ParsesProfilesAndOverrides)
   EXPECT_GE(parseEvalArgs({"--scenario", "x", "--out", "o", "--jobs", "0"}).jobs, 1);  // 0 = all cores
 }
 
+TEST(EvalCommandLine, SeveralJammersSettings)
+{
+  const EvalOptions d = parseEvalArgs({"--scenario", "x", "--out", "o"});
+  EXPECT_EQ(d.params.max_jammers, 4);
+  const EvalOptions o = parseEvalArgs({"--scenario", "x", "--out", "o", "--max-jammers", "2", "--peak-prominence", "5",
+                                       "--peak-floor-margin", "12", "--lobe-margin", "15", "--lobe-ref-distance",
+                                       "1.5"});
+  EXPECT_EQ(o.params.max_jammers, 2);
+  EXPECT_DOUBLE_EQ(o.params.peak_prominence_db, 5.0);
+  EXPECT_DOUBLE_EQ(o.params.peak_floor_margin_db, 12.0);
+  EXPECT_DOUBLE_EQ(o.params.lobe_margin_db, 15.0);
+  EXPECT_DOUBLE_EQ(o.params.lobe_ref_distance_m, 1.5);
+  EXPECT_THROW(parseEvalArgs({"--scenario", "x", "--out", "o", "--max-jammers", "0"}), cli::UsageError);
+  EXPECT_THROW(parseEvalArgs({"--scenario", "x", "--out", "o", "--lobe-ref-distance", "0"}), cli::UsageError);
+  EXPECT_THROW(parseEvalArgs({"--scenario", "x", "--out", "o", "--lobe-margin", "inf"}), cli::UsageError);
+}
+
 TEST(EvalCommandLine, SweepAndMerge)
 {
   const EvalOptions sweep =
@@ -193,7 +210,8 @@ TEST(EvalCommandLine, HelpListsEveryFlagWithItsDefault)
                            "--delta", "--lambda-len", "--lambda-info", "--noise-variance", "--acquisition",
                            "--connectivity", "--sensing", "--reading-spacing", "--noise-model", "--noise-sigma",
                            "--noise-rho", "--receiver-offset", "--outlier-rate", "--outlier-gate",
-                           "--exact-max-readings", "--inducing-max", "--lml-max-cells"})
+                           "--exact-max-readings", "--inducing-max", "--lml-max-cells", "--max-jammers",
+                           "--peak-prominence", "--peak-floor-margin", "--lobe-margin", "--lobe-ref-distance"})
     EXPECT_NE(help.find(std::string(flag) + " "), std::string::npos) << flag;
   EXPECT_NE(help.find("(=100)"), std::string::npos);  // --trials' default
   EXPECT_NE(help.find("(=aucb,aucb_inf,rm,ris)"), std::string::npos);

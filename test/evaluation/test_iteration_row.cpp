@@ -2,6 +2,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -36,6 +37,11 @@ TEST(IterationRow, ColumnsWriteAndReadBack)
   r.region_m = std::numeric_limits<double>::infinity();
   r.exploit = 2;
   r.stop = 1;
+  r.n_jammers = 3;
+  r.n_estimates = 2;
+  r.ospa_m = 7.123456;
+  r.found_3m = 2;
+  r.found_ids = std::vector<int>{0, 2};
   IterationRow back;
   std::string line;
   for (const IterationColumn& c : iterationColumns())
@@ -45,7 +51,13 @@ TEST(IterationRow, ColumnsWriteAndReadBack)
     c.read(back, text, "test");
   }
   EXPECT_EQ(line.substr(0, line.find(",nan,nan,nan,nan,")),
-            "town,aucb@kappa=0.5,3,12,59,2.8284,nan,100.0000,12.346,0.0000,0.5,inf,2,1");
+            "town,aucb@kappa=0.5,3,12,59,2.8284,nan,100.0000,12.346,3,2,7.1235,2,0.0000,0.5,inf,2,1");
+  EXPECT_EQ(line.substr(line.size() - 5), ",0+2,");  // found_ids, the last column
+  EXPECT_DOUBLE_EQ(back.n_jammers, 3.0);
+  EXPECT_DOUBLE_EQ(back.ospa_m, 7.1235);
+  EXPECT_DOUBLE_EQ(back.found_3m, 2.0);
+  ASSERT_TRUE(back.found_ids.has_value());
+  EXPECT_EQ(*back.found_ids, (std::vector<int>{0, 2}));
   EXPECT_EQ(back.scenario, "town");
   EXPECT_EQ(back.method, "aucb@kappa=0.5");
   EXPECT_EQ(back.trial, 3);
@@ -72,6 +84,35 @@ TEST(IterationRow, MalformedCellsAreUsageErrorsNamingWhere)
   }
   EXPECT_THROW(columns[5].read(r, "abc", "f.csv:7 column sme_m"), cli::UsageError);
   EXPECT_THROW(columns[2].read(r, "nan", "f.csv:7 column trial"), cli::UsageError);
+}
+
+TEST(IterationRow, MultiJammerColumnsFollowTheNineAndReadBackAbsent)
+{
+  EXPECT_EQ(iterationsHeader().rfind("scenario,method,trial,iteration,n_samples,sme_m,boe_m,path_m,wall_ms,"
+                                     "n_jammers,n_estimates,ospa_m,found_3m,theta_m,",
+                                     0),
+            0u)
+      << iterationsHeader();
+  const IterationRow none;  // as read from a file without the columns
+  for (const IterationColumn& c : iterationColumns())
+    if (c.name == "n_jammers" || c.name == "ospa_m" || c.name == "found_3m" || c.name == "found_ids")
+      EXPECT_EQ(c.write(none), "nan") << c.name;
+  EXPECT_EQ(foundIdsText(std::vector<int>{}), "none");
+  EXPECT_EQ(foundIdsText(std::vector<int>{1}), "1");
+  EXPECT_EQ(parseFoundIds("none", "w"), std::vector<int>{});
+  EXPECT_EQ(parseFoundIds("3+0", "w"), (std::vector<int>{3, 0}));
+  EXPECT_FALSE(parseFoundIds("nan", "w").has_value());
+  for (const char* bad : {"", "1+", "+1", "a", "1;2", "-1", "1++2"})
+    EXPECT_THROW(parseFoundIds(bad, "f.csv:3 column found_ids"), cli::UsageError) << bad;
+  IterationRow r;
+  for (const IterationColumn& c : iterationColumns())
+    if (c.name == "n_estimates")
+    {
+      EXPECT_THROW(c.read(r, "1.5", "w"), cli::UsageError);
+      EXPECT_THROW(c.read(r, "-1", "w"), cli::UsageError);
+      c.read(r, "nan", "w");
+      EXPECT_TRUE(std::isnan(r.n_estimates));
+    }
 }
 
 TEST(IterationRow, FixedTextAndRounding)

@@ -65,6 +65,10 @@ TEST(IterationsCsv, ColumnsAreFoundByNameAndExtrasMayBeAbsent)
   EXPECT_DOUBLE_EQ(rows[0].boe_m, 2.5);
   EXPECT_TRUE(std::isnan(rows[0].theta_m));
   EXPECT_EQ(rows[0].exploit, 0);
+  // A file of an older version, without the multi-jammer columns: NaN, no found list.
+  EXPECT_TRUE(std::isnan(rows[0].n_jammers));
+  EXPECT_TRUE(std::isnan(rows[0].ospa_m));
+  EXPECT_FALSE(rows[0].found_ids.has_value());
 }
 
 TEST(IterationsCsv, BadFilesNameFileAndLine)

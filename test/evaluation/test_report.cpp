@@ -58,3 +58,51 @@ TEST(Report, TimingGivesStageMediansAndShares)
   writeTiming(merged, rows, RunOrder(rows), 0.0, 1);
   EXPECT_EQ(merged.str().find("Run wall time"), std::string::npos);
 }
+
+namespace
+{
+/** Two trials on a two-jammer scenario: trial 0 finds jammer 1 at iteration 1 and both at 2; trial 1 only jammer 0,
+ *  at iteration 2. */
+std::vector<IterationRow> twoJammerRows()
+{
+  std::vector<IterationRow> rows;
+  const std::vector<std::vector<std::vector<int>>> found{{{}, {1}, {0, 1}}, {{}, {}, {0}}};
+  for (int t = 0; t < 2; ++t)
+    for (int it = 0; it < 3; ++it)
+    {
+      IterationRow r = row("pair", "aucb", t, it, 5.0, 5.0);
+      r.n_jammers = 2;
+      r.found_ids = found[t][it];
+      r.found_3m = static_cast<double>(found[t][it].size());
+      r.n_estimates = r.found_3m;
+      r.ospa_m = 20.0 - 10.0 * r.found_3m;
+      rows.push_back(r);
+    }
+  return rows;
+}
+}  // namespace
+
+TEST(Report, SetTableGivesOspaAndTheShareThatFoundAll)
+{
+  const std::vector<IterationRow> rows = twoJammerRows();
+  EXPECT_TRUE(hasSetColumns(rows));
+  EXPECT_FALSE(hasSetColumns(sampleRows()));
+  const RunOrder order(rows);
+  std::ostringstream o;
+  writeSetTable(o, rows, summarize(rows, order), order, 2, 2);
+  const std::string t = o.str();
+  EXPECT_EQ(t.rfind("Several jammers, iteration 2, 2 trials:", 0), 0u) << t;
+  // Iteration 2: found_3m {2, 1}, OSPA {0, 10}; one of two trials found both.
+  EXPECT_NE(t.find("| pair | 2 | A-UCB* | 1.5 [1.2–1.8] | 5.0 [2.5–7.5] | 1.5 [1.2–1.8] | 50 % |"), std::string::npos)
+      << t;
+}
+
+TEST(Report, FirstFoundIterationPerJammer)
+{
+  const std::vector<IterationRow> rows = twoJammerRows();
+  std::ostringstream o;
+  writeFirstFound(o, rows, RunOrder(rows));
+  const std::string t = o.str();
+  EXPECT_NE(t.find("| pair | A-UCB* | 0 | 2 / 2 | 2 [2–2] |"), std::string::npos) << t;
+  EXPECT_NE(t.find("| pair | A-UCB* | 1 | 1 / 2 | 1 [1–1] |"), std::string::npos) << t;
+}

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <cmath>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -62,4 +63,36 @@ TEST(Summary, KappaSweepLabels)
             "town,aucb,0.5,2,boe_m,1.0000,0.7500,1.2500\n"
             "town,aucb,5,2,sme_m,1.0000,1.0000,1.0000\n"
             "town,aucb,5,2,boe_m,5.5000,5.2500,5.7500\n");
+}
+
+TEST(Summary, MultiJammerMetricsAndTheShareOfTrialsThatFoundAll)
+{
+  std::vector<IterationRow> rows;
+  for (int t = 0; t < 4; ++t)
+  {
+    IterationRow r = row("two", "aucb", t, 80, 1.0, 1.0);
+    r.n_jammers = 2;
+    r.n_estimates = t < 3 ? 2 : 1;
+    r.found_3m = t < 3 ? 2 : 1;  // three of four trials found both
+    r.ospa_m = 2.0 * t;          // 0, 2, 4, 6
+    rows.push_back(r);
+  }
+  rows.push_back(row("old", "aucb", 0, 80, 1.0, 1.0));  // an older file's row: no multi-jammer columns
+  const RunOrder order(rows);
+  const Summary s = summarize(rows, order);
+  const auto& two = s.at(SummaryKey{0, 0, 80});
+  EXPECT_DOUBLE_EQ(two.at("ospa_m").median, 3.0);
+  EXPECT_DOUBLE_EQ(two.at("ospa_m").q25, 1.5);
+  EXPECT_DOUBLE_EQ(two.at("n_estimates").q25, 1.75);
+  EXPECT_DOUBLE_EQ(two.at("found_all").median, 0.75);
+  EXPECT_EQ(two.at("found_all").count, 4);
+  EXPECT_TRUE(std::isnan(two.at("found_all").q25));
+  EXPECT_EQ(s.at(SummaryKey{1, 0, 80}).at("found_all").count, 0);
+  std::ostringstream csv;
+  writeSummaryCsv(csv, s, order);
+  const std::string text = csv.str();
+  EXPECT_NE(text.find("two,aucb,80,ospa_m,3.0000,1.5000,4.5000\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("two,aucb,80,found_all,0.7500,nan,nan\n"), std::string::npos) << text;
+  EXPECT_EQ(text.find("old,aucb,80,ospa_m"), std::string::npos) << text;
+  EXPECT_EQ(text.find("old,aucb,80,found_all"), std::string::npos) << text;
 }

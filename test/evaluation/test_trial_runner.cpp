@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -138,4 +140,39 @@ TEST(TrialRunner, Ar1ReceiverNoiseIsSeededAndChangesOnlyTheAgentsReadings)
   Sensing bad;
   bad.noise.rho = 1.0;
   EXPECT_THROW(TrialRunner(tiny(), p, 6, 4, bad), std::invalid_argument);
+}
+
+TEST(TrialRunner, MultiJammerColumnsOnOneJammerAndOnNone)
+{
+  // One jammer: every row counts it; the estimates are 0..max_jammers and OSPA is in [0, 20]; found_3m agrees
+  // with the first estimate's BOE error when that is the only estimate.
+  const TrialRunner one(tiny(), localization::bestProfile(), 5, 10);
+  for (const IterationRow& r : one.run(task("aucb", 1)))
+  {
+    EXPECT_EQ(r.n_jammers, 1.0);
+    EXPECT_GE(r.n_estimates, 0.0);
+    EXPECT_LE(r.n_estimates, 4.0);
+    EXPECT_GE(r.ospa_m, 0.0);
+    EXPECT_LE(r.ospa_m, 20.0);
+    ASSERT_TRUE(r.found_ids.has_value());
+    EXPECT_EQ(r.found_3m, static_cast<double>(r.found_ids->size()));
+    if (r.n_estimates == 1.0)
+    {
+      EXPECT_NEAR(r.ospa_m, std::min(r.boe_m, 20.0), 1e-4);
+      EXPECT_EQ(r.found_3m, r.boe_m <= 3.0 ? 1.0 : 0.0);
+    }
+  }
+  // No jammer (every free cell at the floor): no estimate, OSPA 0, in every row; boe_m has no jammer to measure to.
+  const std::unique_ptr<EvalScenario> none =
+      EvalScenario::load(std::string(AJL_SOURCE_DIR) + "/maps/tiny_no_jammer", std::nullopt);
+  const TrialRunner empty(*none, localization::bestProfile(), 5, 3);
+  for (const char* method : {"aucb", "ris"})
+    for (const IterationRow& r : empty.run(task(method, 0)))
+    {
+      EXPECT_EQ(r.n_jammers, 0.0);
+      EXPECT_EQ(r.n_estimates, 0.0) << method << " iteration " << r.iteration;
+      EXPECT_EQ(r.ospa_m, 0.0);
+      EXPECT_EQ(r.found_3m, 0.0);
+      EXPECT_TRUE(std::isnan(r.boe_m));
+    }
 }

@@ -89,6 +89,15 @@ TEST(JammerLocalizer, BoeIsTheBestReadingAndSmeTheMeanArgmax)
     EXPECT_EQ(e.theta.valid, p.mean == MeanKind::LogDistance);
     // The region contains the SME cell.
     EXPECT_FALSE(e.region.empty());
+    // The jammer list: the first estimate is the one above.
+    ASSERT_GE(e.jammers.size(), 1u);
+    EXPECT_LE(e.jammers.size(), static_cast<std::size_t>(p.max_jammers));
+    EXPECT_EQ(e.jammers[0].boe.cell, e.boe.cell);
+    EXPECT_EQ(e.jammers[0].sme.cell, e.sme.cell);
+    EXPECT_EQ(e.jammers[0].region_radius_m, e.region_radius_m);
+    EXPECT_DOUBLE_EQ(e.jammers[0].peak_dbm, -45.0);
+    EXPECT_GE(e.jammers[0].confidence, 0.0);
+    EXPECT_LE(e.jammers[0].confidence, 1.0);
   }
 }
 
@@ -472,6 +481,8 @@ TEST(JammerLocalizerRobustness, AllReadingsAtTheFloor)
     stream(loc, w, cells, std::vector<double>(cells.size(), -110.0), 50, profile);
     EXPECT_TRUE(loc.model().dataStatus().constant_targets || loc.model().scaling().scale == 1.0) << profile;
     EXPECT_LT((loc.posteriorMean().array() + 110.0).abs().maxCoeff(), 1e-6) << profile;
+    EXPECT_TRUE(loc.estimates().jammers.empty()) << profile;  // no jammer
+    EXPECT_TRUE(loc.estimates().boe.valid) << profile;          // the paper's estimate is still reported
   }
 }
 

@@ -151,6 +151,8 @@ TEST(ParameterTable, DefaultsAreTheCoreDefaults)
   EXPECT_EQ(std::get<int>(defaultOf("stop_window", gp)), best.stop_window);
   EXPECT_EQ(std::get<double>(defaultOf("stop_radius", gp)), best.stop_radius_m);
   EXPECT_EQ(std::get<double>(defaultOf("stop_region", gp)), best.stop_region_m);
+  EXPECT_EQ(std::get<int>(defaultOf("max_jammers", gp)), best.max_jammers);
+  EXPECT_EQ(paper.max_jammers, best.max_jammers);
   for (const auto& p : {best, paper})
   {
     EXPECT_EQ(std::get<std::string>(defaultOf("acquisition", gp)), p.acquisition);

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,12 @@ struct IterationRow
   double path_m = 0.0;   //!< cumulative walked distance [m]
   double wall_ms = 0.0;  //!< wall time of this iteration (plan + readings + update) [ms]
   // Extra columns (NaN = not in the file read).
+  // Several jammers (DESIGN.md), for every scenario; counts are integers, NaN only when read from an older file.
+  double n_jammers = std::numeric_limits<double>::quiet_NaN();    //!< true jammers of the scenario
+  double n_estimates = std::numeric_limits<double>::quiet_NaN();  //!< jammer estimates reported (0..max_jammers)
+  /** @brief OSPA (order 1, cutoff 20 m) between the true jammers and the estimates' BOE positions [m] */
+  double ospa_m = std::numeric_limits<double>::quiet_NaN();
+  double found_3m = std::numeric_limits<double>::quiet_NaN();  //!< true jammers paired with an estimate within 3 m
   double theta_m = std::numeric_limits<double>::quiet_NaN();   //!< physics-mean estimate error [m]
   double kappa = std::numeric_limits<double>::quiet_NaN();     //!< UCB kappa of the trial
   double region_m = std::numeric_limits<double>::quiet_NaN();  //!< credible-region radius [m]
@@ -34,13 +41,16 @@ struct IterationRow
   double acquisition_ms = std::numeric_limits<double>::quiet_NaN();
   double plan_ms = std::numeric_limits<double>::quiet_NaN();
   int fit_failures = 0;  //!< refits so far whose every start failed (the previous hyperparameters stayed)
+  /** @brief The true jammers counted in found_3m, by their index in the scenario's `jammers:` list (column
+   *         `found_ids`: "0+2", "none"); absent when read from an older file ("nan"). */
+  std::optional<std::vector<int>> found_ids;
 };
 
 /**
  * @brief One column of iterations.csv: its name, how a row writes it, how a file's text sets it back.
  *
  * The file layout is the list iterationColumns() returns; the writer and the reader only walk it, so a new
- * column (e.g. the multi-jammer `n_jammers,n_estimates,ospa_m,found_3m`) is one IterationRow field and one entry.
+ * column (e.g. the team columns `robots,path_max_m`) is one IterationRow field and one entry.
  */
 struct IterationColumn
 {
@@ -55,6 +65,11 @@ struct IterationColumn
 
 /** @brief The columns in file order: the contract's nine, then the extras (DESIGN.md). */
 const std::vector<IterationColumn>& iterationColumns();
+
+/** @brief Text of a found_ids cell: "0+2", "none" for an empty list, "nan" when absent. */
+std::string foundIdsText(const std::optional<std::vector<int>>& ids);
+/** @brief Inverse of foundIdsText(). @throw cli::UsageError naming `where` on a malformed cell */
+std::optional<std::vector<int>> parseFoundIds(const std::string& text, const std::string& where);
 
 /** @brief The header line of iterations.csv (no newline). */
 std::string iterationsHeader();

@@ -23,6 +23,23 @@ std::string methodDisplayName(const std::string& label);
  */
 void writeTable(std::ostream& out, const Summary& summary, const RunOrder& order, int iteration, int trials);
 
+/** @brief True when some row has the multi-jammer columns (ospa_m finite): files of older versions do not. */
+bool hasSetColumns(const std::vector<IterationRow>& rows);
+
+/**
+ * @brief The multi-jammer block of table.md at `iteration`: per scenario and method (paper order) the true jammers,
+ *        and median [q25–q75] over trials of the estimates, OSPA and found_3m, and the share of trials that found
+ *        every jammer (found_3m == n_jammers).
+ */
+void writeSetTable(std::ostream& out, const std::vector<IterationRow>& rows, const Summary& summary,
+                   const RunOrder& order, int iteration, int trials);
+
+/**
+ * @brief When each true jammer was first found (found_ids): per scenario, method and jammer index, the trials that
+ *        found it at some iteration and the median [q25–q75] over them of the first such iteration.
+ */
+void writeFirstFound(std::ostream& out, const std::vector<IterationRow>& rows, const RunOrder& order);
+
 /**
  * @brief timing.md: wall time per iteration and per stage (refit, posterior, acquisition, plan), per scenario and
  *        method, and each stage's share of the summed stage times.

@@ -2,6 +2,7 @@
 #ifndef ACTIVE_JAMMER_LOCALIZATION_EVALUATION_SUMMARY_H
 #define ACTIVE_JAMMER_LOCALIZATION_EVALUATION_SUMMARY_H
 
+#include <functional>
 #include <map>
 #include <ostream>
 #include <string>
@@ -32,14 +33,18 @@ private:
   std::vector<std::string> scenarios_, methods_;
 };
 
-/** @brief A metric summarised over trials: its summary.csv name and its IterationRow field. */
+/** @brief A metric summarised over trials: its summary.csv name and its value in a row (NaN = none). */
 struct SummaryMetric
 {
   std::string name;
-  double IterationRow::*value;
+  std::function<double(const IterationRow&)> value;
+  /** @brief A 0/1 indicator summarised as the share of trials where it is 1 (in Quantiles::median; q25 and q75 are
+   *         NaN), not by quantiles. */
+  bool share = false;
 };
 
-/** @brief The metrics of summary.csv, in order: sme_m, boe_m, theta_m, path_m. */
+/** @brief The metrics of summary.csv, in order: sme_m, boe_m, theta_m, path_m, then the multi-jammer ospa_m,
+ *         n_estimates, found_3m (quantiles) and found_all (share of trials with found_3m == n_jammers). */
 const std::vector<SummaryMetric>& summaryMetrics();
 
 /** @brief (scenario rank, method rank, iteration). */
@@ -50,7 +55,8 @@ using Summary = std::map<SummaryKey, std::map<std::string, Quantiles>>;
 /** @brief Quantiles over trials of every summaryMetrics() entry. */
 Summary summarize(const std::vector<IterationRow>& rows, const RunOrder& order);
 
-/** @brief summary.csv: `scenario,method,iteration,metric,median,q25,q75` (metrics without a finite value left out). */
+/** @brief summary.csv: `scenario,method,iteration,metric,median,q25,q75` (metrics without a finite value left out;
+ *         a share metric's median is the share, its q25 and q75 are nan). */
 void writeSummaryCsv(std::ostream& out, const Summary& summary, const RunOrder& order);
 
 /** @brief Label of a method in a kappa sweep: "aucb@kappa=0.5". */

@@ -15,7 +15,9 @@
 #include "active_jammer_localization/acquisition/acquisition_function.h"
 #include "active_jammer_localization/gp/gp_regressor.h"
 #include "active_jammer_localization/gp/surrogate.h"
+#include "active_jammer_localization/localization/estimate.h"
 #include "active_jammer_localization/localization/localizer_params.h"
+#include "active_jammer_localization/localization/peak_finder.h"
 #include "active_jammer_localization/planning/sampling_strategy.h"
 #include "active_jammer_localization/world/reading.h"
 #include "active_jammer_localization/world/world_model.h"
@@ -44,15 +46,6 @@ struct ReadingCounters
   long gated = 0;             //!< readings update() down-weighted as outliers (LocalizerParams::outlier_gate)
 };
 
-/** @brief A position estimate. */
-struct Estimate
-{
-  bool valid = false;
-  world::Cell cell;   //!< grid cell of the estimate
-  double x = 0.0;     //!< map frame [m] (cell centre, or the continuous theta)
-  double y = 0.0;
-};
-
 /** @brief The loop's estimates and credible region after the last update(). */
 struct Estimates
 {
@@ -64,6 +57,9 @@ struct Estimates
   double region_radius_m = std::numeric_limits<double>::quiet_NaN();  //!< max distance SME -> region cell [m]
   double max_sigma_region_db = std::numeric_limits<double>::quiet_NaN();  //!< largest sigma in the region [dB]
   bool stop = false;  //!< the stop rule holds (LocalizerParams::stop_*)
+  /** @brief Every jammer the model shows, 0..max_jammers (PeakFinder): none when every reading is at the floor;
+   *         else the first is the estimate above (boe, sme, region_radius_m), then the others, strongest first. */
+  std::vector<JammerEstimate> jammers;
 };
 
 /** @brief Wall time of the stages of the last update() and plan() [ms]. */
@@ -199,6 +195,7 @@ private:
   Eigen::MatrixXd features_;  // |F| x 3
   std::optional<double> floor_;
   double nominal_noise_ = 2.5;
+  PeakFinder peak_finder_;
 
   std::mt19937 strategy_rng_;
   acquisition::AcquisitionFunctionPtr acquisition_;
@@ -208,6 +205,7 @@ private:
   std::vector<Pending> pending_;
   std::vector<double> y_all_;
   std::vector<world::Cell> cell_all_;
+  std::vector<bool> gated_all_;  // per reading: gated as an outlier (no BOE, no jammer estimate)
   std::vector<int> visits_;  // readings per F cell
   int best_reading_ = -1;
 

@@ -7,6 +7,7 @@
 
 #include "active_jammer_localization/gp/model_bounds.h"
 #include "active_jammer_localization/gp/refit_policy.h"
+#include "active_jammer_localization/localization/peak_finder.h"
 
 namespace active_jammer_localization
 {
@@ -31,7 +32,7 @@ const char* meanKindName(MeanKind kind);
  * 80 iterations, 3 restarts, zero mean, full refit every iteration. paperProfile() returns exactly these,
  * bestProfile() our default (see docs/LOCALIZATION.md for each change and its ablation).
  */
-struct LocalizerParams : gp::RefitParams, gp::ModelBounds
+struct LocalizerParams : gp::RefitParams, gp::ModelBounds, PeakParams
 {
   // --- Data (paper Sec. 4) ---
   int initial_readings = 35;      //!< b0: crowdsourced readings in D0, cells uniform from F (distinct) [35]
@@ -94,6 +95,9 @@ struct LocalizerParams : gp::RefitParams, gp::ModelBounds
   /** @brief Give a peak up after this many consecutive local steps that did not raise the best reading, until the
    *         best reading rises again (like TuRBO's failure tolerance); 0 = never (docs/RESULTS.md compares 4). [0] */
   int local_patience = 0;
+
+  // --- Several jammers (ours): the inherited PeakParams fields max_jammers, peak_prominence_db,
+  // peak_floor_margin_db, lobe_ref_distance_m, lobe_margin_db (the same in both profiles) only read the model.
 
   // --- Stop rule (reported, the evaluation always runs `iterations`) ---
   int stop_window = 10;             //!< SME estimate within stop_radius_m for this many updates [10]
