@@ -112,7 +112,8 @@ PeakFinder::Peaks PeakFinder::peaks(const Eigen::VectorXd& mean) const
       order.push_back(k);
   if (order.empty())
     return out;
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return mean[a] > mean[b] || (mean[a] == mean[b] && a < b); });
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return mean[a] > mean[b] || (mean[a] == mean[b] && a < b); });
   std::vector<int> rank(static_cast<std::size_t>(n), -1);
   for (std::size_t r = 0; r < order.size(); ++r)
     rank[static_cast<std::size_t>(order[r])] = static_cast<int>(r);
@@ -190,9 +191,10 @@ PeakFinder::Peaks PeakFinder::peaks(const Eigen::VectorXd& mean) const
     int p = peak;
     while (p >= 0 && candidate_of[static_cast<std::size_t>(p)] < 0 && resolved[static_cast<std::size_t>(p)] == -2)
       p = merged_into[static_cast<std::size_t>(p)];
-    const int result = p < 0 ? -1
-                             : (candidate_of[static_cast<std::size_t>(p)] >= 0 ? candidate_of[static_cast<std::size_t>(p)]
-                                                                               : resolved[static_cast<std::size_t>(p)]);
+    int result = -1;
+    if (p >= 0)
+      result = candidate_of[static_cast<std::size_t>(p)] >= 0 ? candidate_of[static_cast<std::size_t>(p)]
+                                                             : resolved[static_cast<std::size_t>(p)];
     for (int q = peak; q >= 0 && q != p; q = merged_into[static_cast<std::size_t>(q)])
       resolved[static_cast<std::size_t>(q)] = result;
     return result;

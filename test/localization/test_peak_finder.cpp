@@ -58,7 +58,8 @@ Eigen::VectorXd field(const OpenGrid& w, const std::vector<Source>& sources)
 }
 
 /** Readings of the field at every `step`-th cell, plus the given extra cells. */
-std::vector<PeakReading> readingsOf(const OpenGrid& w, const Eigen::VectorXd& f, int step, const std::vector<int>& extra)
+std::vector<PeakReading> readingsOf(const OpenGrid& w, const Eigen::VectorXd& f, int step,
+                                    const std::vector<int>& extra)
 {
   std::vector<PeakReading> r;
   for (int k = 0; k < static_cast<int>(w.F.size()); k += step)
@@ -167,7 +168,8 @@ TEST(PeakFinder, AMultipathLobeOfOneSourceIsNotASecondJammer)
 
   // A second (weaker) source there, 22.5 dB above the first one's envelope (-10 - 20 log10(30 / 2) dBm), is reported.
   const Eigen::VectorXd g = field(w, {{21.0, 31.0, -10.0}, {lx, ly, -11.0}});
-  const std::vector<JammerEstimate> two = finder.find(g, uniformVariance(w, 1.0), readingsOf(w, g, 97, {src, lobe}), 2.0);
+  const std::vector<JammerEstimate> two =
+      finder.find(g, uniformVariance(w, 1.0), readingsOf(w, g, 97, {src, lobe}), 2.0);
   ASSERT_EQ(two.size(), 2u);
   EXPECT_EQ(w.F.indexOf(two[1].boe.cell), lobe);
   // With no lobe margin the lobe of the first field counts as a jammer: the margin is what rejects it.
@@ -194,7 +196,8 @@ TEST(PeakFinder, EveryReadingAtTheFloorGivesNoEstimate)
       PeakFinder(w.F, w.g, PeakParams(), std::nullopt).find(mean, uniformVariance(w, 1.0), readings, 2.0).empty());
   // No reading, or no mean: nothing.
   EXPECT_TRUE(PeakFinder(w.F, w.g, PeakParams(), kFloor).find(mean, Eigen::VectorXd(), {}, 2.0).empty());
-  EXPECT_TRUE(PeakFinder(w.F, w.g, PeakParams(), kFloor).find(Eigen::VectorXd(), Eigen::VectorXd(), readings, 2.0).empty());
+  EXPECT_TRUE(
+      PeakFinder(w.F, w.g, PeakParams(), kFloor).find(Eigen::VectorXd(), Eigen::VectorXd(), readings, 2.0).empty());
 }
 
 TEST(PeakFinder, RegionOfABasinAndOfAllOfF)

@@ -31,7 +31,8 @@ struct PeakParams
   double peak_floor_margin_db = 10.0;
   /** @brief Lobe test: a weaker peak is a multipath lobe of a stronger estimate when its best reading is at most
    *         lobe_margin_db above the free-space envelope y_s - 20 log10(max(d, lobe_ref_distance_m) /
-   *         lobe_ref_distance_m) of the stronger one (best reading y_s, distance d between the best readings) [m] [2] */
+   *         lobe_ref_distance_m) of the stronger one (best reading y_s, distance d between the best readings)
+   *         [m] [2] */
   double lobe_ref_distance_m = 2.0;
   double lobe_margin_db = 20.0;  //!< [dB] [20]
 };
@@ -79,7 +80,7 @@ public:
   struct Peaks
   {
     std::vector<int> peak;              //!< F index of each candidate; peak[0] is the global maximum (meanArgmax)
-    std::vector<double> prominence_db;  //!< per candidate [dB] (the global maximum: over the lowest cell of its part of F)
+    std::vector<double> prominence_db;  //!< per candidate [dB] (the global maximum: over the lowest cell of F)
     std::vector<double> saddle_dbm;     //!< mean at the candidate's saddle [dBm]
     std::vector<int> basin;             //!< per F cell: the candidate (index into peak) it belongs to, -1 none
   };
