@@ -213,12 +213,14 @@ std::vector<JammerEstimate> PeakFinder::find(const Eigen::VectorXd& mean, const 
   for (std::size_t r = 0; r < readings.size(); ++r)
     if (std::isfinite(readings[r].rss_dbm) && (best < 0 || readings[r].rss_dbm > readings[best].rss_dbm))
       best = static_cast<int>(r);
-  const Peaks P = peaks(mean);
-  if (best < 0 || P.peak.empty())
+  if (best < 0)
     return out;
   const double floor_level = floor_ ? *floor_ + params_.peak_floor_margin_db : -std::numeric_limits<double>::infinity();
-  // Every reading at the floor: no jammer.
+  // Every reading at the floor: no jammer (checked first: it saves the flooding).
   if (!(readings[best].rss_dbm >= floor_level))
+    return out;
+  const Peaks P = peaks(mean);
+  if (P.peak.empty())
     return out;
   const bool with_variance = variance.size() == mean.size();
   auto confidence = [&](std::size_t c) {
