@@ -110,13 +110,9 @@ void writeSetTable(std::ostream& o, const std::vector<IterationRow>& rows, const
   o << "Several jammers, iteration " << iteration << ", " << trials
     << " trials: median [25%–75%] of the estimates, OSPA [m] (order 1, cutoff " << formatFixed(kOspaCutoffM, 0)
     << " m, BOE positions) and found_3m (true jammers paired with an estimate within " << formatFixed(kFoundRadiusM, 0)
-    << " m); found all = share of trials with found_3m = jammers
-
-";
-  o << "| Scenario | jammers | Method | estimates | OSPA [m] | found_3m | found all |
-";
-  o << "|---|---|---|---|---|---|---|
-";
+    << " m); found all = share of trials with found_3m = jammers\n\n";
+  o << "| Scenario | jammers | Method | estimates | OSPA [m] | found_3m | found all |\n";
+  o << "|---|---|---|---|---|---|---|\n";
   static const Quantiles kNone;
   for (std::size_t s = 0; s < order.scenarios().size(); ++s)
     for (int m : paperMethodOrder(order))
