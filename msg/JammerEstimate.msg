@@ -12,3 +12,6 @@ uint32 region_cells           # cells of F in the credible region
 bool stop                     # the localizer's stop rule holds (estimate stable, region small)
 uint32 readings               # readings in the model
 uint32 update                 # update counter
+# Every jammer the localizer reports, strongest first: 0 (every reading near the floor) to ~max_jammers. The first is
+# the single estimate above (its boe, sme and region radius).
+Jammer[] jammers

@@ -20,6 +20,7 @@ uint32 pending                # readings in the model that no successful update 
 uint32 updates                # model updates since start/reset
 uint32 refits                 # hyperparameter refits
 uint32 fit_failures           # refits that kept the previous hyperparameters
+uint32 jammers                # jammer estimates after the last update (~estimates jammers, ~jammers)
 float64 last_update_ms        # wall time of the last update: GP + posterior + acquisition + output messages [ms]
 time last_update_time         # when the last update finished (ROS time; 0 = none yet)
 float64 p95_update_ms         # 95th percentile of the update time over the last update_window updates [ms]

@@ -89,6 +89,7 @@ struct GpMapperNode::Outputs
   std::optional<std::pair<nav_msgs::OccupancyGrid, GridScale>> acquisition, mean, stddev;
   std::optional<geometry_msgs::PointStamped> sme, boe, theta;
   JammerEstimate estimates;
+  geometry_msgs::PoseArray jammers;
   visualization_msgs::MarkerArray markers;
 };
 
@@ -192,6 +193,7 @@ bool GpMapperNode::initialize()
   estimate_boe_pub_ = pnh_.advertise<geometry_msgs::PointStamped>("estimate_boe", 1, latch);
   estimate_theta_pub_ = pnh_.advertise<geometry_msgs::PointStamped>("estimate_theta", 1, latch);
   estimates_pub_ = pnh_.advertise<JammerEstimate>("estimates", 1, latch);
+  jammers_pub_ = pnh_.advertise<geometry_msgs::PoseArray>("jammers", 1, latch);
   markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, latch);
   status_pub_ = pnh_.advertise<MapperStatus>("status", 10, latch);
 
@@ -498,6 +500,7 @@ void GpMapperNode::syncModelCounters()
   status_.updates = static_cast<std::uint32_t>(L.updates());
   status_.refits = refits;
   status_.fit_failures = failures;
+  status_.jammers = static_cast<std::uint32_t>(L.estimates().jammers.size());
   status_.queued = static_cast<std::uint32_t>(queue_.size());
 }
 
@@ -553,6 +556,7 @@ std::shared_ptr<GpMapperNode::Outputs> GpMapperNode::buildOutputs() const
   if (e.theta.valid)
     out->theta = point(e.theta);
   out->estimates = toEstimateMsg(e, best_rss_, L.readings(), L.updates(), frame_id_, stamp);
+  out->jammers = toJammerPoses(e, frame_id_, stamp, marker_params_.z);
   out->markers = estimateMarkers(world_, e, readings_, frame_id_, stamp, marker_params_);
   return out;
 }
@@ -588,6 +592,7 @@ void GpMapperNode::publishOutputs(const Outputs& out)
   if (out.theta)
     estimate_theta_pub_.publish(*out.theta);
   estimates_pub_.publish(out.estimates);
+  jammers_pub_.publish(out.jammers);
   markers_pub_.publish(out.markers);
 }
 
@@ -868,6 +873,7 @@ void GpMapperNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
   stat.add("updates", s.updates);
   stat.add("refits", s.refits);
   stat.add("fit_failures", s.fit_failures);
+  stat.add("jammers", s.jammers);
   stat.add("consecutive_fit_failures", streak);
   stat.add("last_update_ms", s.last_update_ms);
   stat.add("p95_update_ms", s.p95_update_ms);

@@ -251,7 +251,38 @@ JammerEstimate toEstimateMsg(const localization::Estimates& e, double boe_rss_db
   msg.stop = e.stop;
   msg.readings = static_cast<std::uint32_t>(std::max(0L, readings));
   msg.update = static_cast<std::uint32_t>(std::max(0, update));
+  for (const localization::JammerEstimate& j : e.jammers)
+  {
+    Jammer m;
+    m.boe.x = j.boe.x;
+    m.boe.y = j.boe.y;
+    m.sme.x = j.sme.x;
+    m.sme.y = j.sme.y;
+    m.peak_dbm = j.peak_dbm;
+    m.prominence_db = j.prominence_db;
+    m.region_radius_m = j.region_radius_m;
+    m.confidence = j.confidence;
+    msg.jammers.push_back(m);
+  }
   return msg;
+}
+
+geometry_msgs::PoseArray toJammerPoses(const localization::Estimates& e, const std::string& frame_id,
+                                       const ros::Time& stamp, double z)
+{
+  geometry_msgs::PoseArray poses;
+  poses.header.frame_id = frame_id;
+  poses.header.stamp = stamp;
+  for (const localization::JammerEstimate& j : e.jammers)
+  {
+    geometry_msgs::Pose p;
+    p.position.x = j.boe.x;
+    p.position.y = j.boe.y;
+    p.position.z = z;
+    p.orientation.w = 1.0;
+    poses.poses.push_back(p);
+  }
+  return poses;
 }
 
 visualization_msgs::MarkerArray estimateMarkers(const world::WorldModel& world,
@@ -327,6 +358,30 @@ visualization_msgs::MarkerArray estimateMarkers(const world::WorldModel& world,
     t.scale.z = 0.8 * params.estimate_size;
     t.color = it.color;
     t.text = it.name;
+    out.markers.push_back(t);
+  }
+  // Every jammer of the list (BOE), one colour each (golden-ratio hues: distinct for any count), labelled J1, J2, ...
+  for (std::size_t k = 0; k < estimates.jammers.size(); ++k)
+  {
+    const localization::JammerEstimate& j = estimates.jammers[k];
+    const double hue = std::fmod(0.61803398875 * static_cast<double>(k), 1.0);
+    const std_msgs::ColorRGBA color = jet(hue, 1.0f);
+    auto s = newMarker(frame_id, stamp, "jammers", static_cast<int>(2 * k), visualization_msgs::Marker::CYLINDER);
+    s.pose.position.x = j.boe.x;
+    s.pose.position.y = j.boe.y;
+    s.pose.position.z = params.z + params.estimate_size;
+    s.scale.x = s.scale.y = 1.5 * params.estimate_size;
+    s.scale.z = 2.0 * params.estimate_size;
+    s.color = color;
+    s.color.a = 0.7f;
+    out.markers.push_back(s);
+    auto t = newMarker(frame_id, stamp, "jammer_labels", static_cast<int>(2 * k + 1),
+                       visualization_msgs::Marker::TEXT_VIEW_FACING);
+    t.pose.position = s.pose.position;
+    t.pose.position.z += 1.5 * params.estimate_size;
+    t.scale.z = 0.8 * params.estimate_size;
+    t.color = color;
+    t.text = "J" + std::to_string(k + 1);
     out.markers.push_back(t);
   }
   return out;

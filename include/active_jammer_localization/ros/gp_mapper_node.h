@@ -44,8 +44,8 @@ namespace active_jammer_localization
  * `batching: fixed`) and runs addReading() + update() + acquire() on the localizer, then builds the output messages.
  * They are published on a ROS thread (a callback on the node's callback queue): `~mean`, `~stddev`, `~acquisition`
  * (nav_msgs/OccupancyGrid 0..100, scale on `~<layer>_scale`), `~acquisition_raw` (FloatGrid, full precision, for
- * aucb_planner), `~estimate` (PointStamped, SME), `~estimate_boe`, `~estimate_theta`, `~estimates` (JammerEstimate),
- * `~markers` (MarkerArray); `~status` (MapperStatus) and `/diagnostics` report the counters and update times.
+ * aucb_planner), `~estimate` (PointStamped, SME), `~estimate_boe`, `~estimate_theta`, `~estimates` (JammerEstimate,
+ * with the jammer list), `~jammers` (PoseArray of the jammers' BOE), `~markers` (MarkerArray); `~status` (MapperStatus) and `/diagnostics` report the counters and update times.
  * Services `~reset` (std_srvs/Trigger), `~save` (Save), `~load` (Save: reset, then replay a save/log file) wait for a
  * running update. All parameters come from the private handle; config/gp_mapper.yaml documents them.
  */
@@ -201,7 +201,7 @@ private:
   ros::Subscriber reading_sub_;
   ros::Publisher mean_pub_, stddev_pub_, acquisition_pub_;
   ros::Publisher mean_scale_pub_, stddev_scale_pub_, acquisition_scale_pub_;
-  ros::Publisher acquisition_raw_pub_, estimate_pub_, estimate_boe_pub_, estimate_theta_pub_, estimates_pub_;
+  ros::Publisher acquisition_raw_pub_, estimate_pub_, estimate_boe_pub_, estimate_theta_pub_, estimates_pub_, jammers_pub_;
   ros::Publisher markers_pub_, status_pub_;
   ros::ServiceServer reset_srv_, save_srv_, load_srv_;
   ros::Timer status_timer_;

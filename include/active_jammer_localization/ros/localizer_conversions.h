@@ -6,6 +6,7 @@
 #include <active_jammer_localization/GridScale.h>
 #include <active_jammer_localization/JammerEstimate.h>
 #include <geometry_msgs/Point.h>
+#include <geometry_msgs/PoseArray.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
 #include <ros/node_handle.h>
@@ -69,9 +70,13 @@ geometry_msgs::Point cellCenter(const world::GridGeometry& geometry, const world
 nav_msgs::Path toPath(const world::GridGeometry& geometry, const std::vector<world::Cell>& cells,
                       const std::string& frame_id, const ros::Time& stamp);
 
-/** @brief The localizer's estimates as a JammerEstimate message. */
+/** @brief The localizer's estimates as a JammerEstimate message (the single estimate and the jammer list). */
 JammerEstimate toEstimateMsg(const localization::Estimates& estimates, double boe_rss_dbm, long readings, int update,
                              const std::string& frame_id, const ros::Time& stamp);
+
+/** @brief The jammer list's BOE positions at height z [m] (rviz's PoseArray display; identity orientation). */
+geometry_msgs::PoseArray toJammerPoses(const localization::Estimates& estimates, const std::string& frame_id,
+                                       const ros::Time& stamp, double z);
 
 /** @brief How estimateMarkers() draws. */
 struct EstimateMarkerParams
@@ -84,7 +89,8 @@ struct EstimateMarkerParams
 
 /**
  * @brief Markers: the SME (red), BOE (orange) and theta (magenta) estimates with text labels, the credible region
- *        (CUBE_LIST of its cells) and the readings (SPHERE_LIST coloured blue -> red by value). Starts with a
+ *        (CUBE_LIST of its cells), the readings (SPHERE_LIST coloured blue -> red by value) and every jammer of the
+ *        list (namespace `jammers`, a cylinder at its BOE, one colour each, labels J1, J2, ...). Starts with a
  *        DELETEALL so that each publication replaces the previous one.
  */
 visualization_msgs::MarkerArray estimateMarkers(const world::WorldModel& world,
