@@ -8,6 +8,7 @@
 #include <random>
 
 #include "active_jammer_localization/evaluation/metrics.h"
+#include "active_jammer_localization/gp/elapsed.h"
 #include "active_jammer_localization/localization/jammer_localizer.h"
 
 namespace active_jammer_localization
@@ -26,10 +27,6 @@ std::uint64_t splitmix64(std::uint64_t x)
   return x ^ (x >> 31);
 }
 
-double msSince(Clock::time_point t0)
-{
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 }  // namespace
 
 std::uint64_t trialSeed(std::uint64_t run_seed, int trial)

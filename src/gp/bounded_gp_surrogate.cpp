@@ -10,6 +10,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "active_jammer_localization/gp/elapsed.h"
 #include "refit_step.h"
 
 namespace active_jammer_localization
@@ -20,10 +21,6 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 
-double msSince(Clock::time_point t0)
-{
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 // Rows may reach this multiple of a rebuild's rows before they are compacted: one O(m^3 + |Q| m^2) rebuild per
 // doubling keeps the amortised cost per appended row at O(|Q| m).

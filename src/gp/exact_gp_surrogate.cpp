@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "active_jammer_localization/gp/elapsed.h"
 #include "refit_step.h"
 
 namespace active_jammer_localization
@@ -17,10 +18,6 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 
-double msSince(Clock::time_point t0)
-{
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 }  // namespace
 
 ExactGpSurrogate::ExactGpSurrogate(GpRegressor prototype, Eigen::MatrixXd query, const SurrogateParams& params)

@@ -10,6 +10,7 @@
 #include "active_jammer_localization/acquisition/make_acquisition.h"
 #include "active_jammer_localization/gp/constant_mean.h"
 #include "active_jammer_localization/gp/bounded_gp_surrogate.h"
+#include "active_jammer_localization/gp/elapsed.h"
 #include "active_jammer_localization/gp/floor_readings.h"
 #include "active_jammer_localization/gp/log_distance_mean.h"
 #include "active_jammer_localization/gp/two_scale_se_kernel.h"
@@ -24,10 +25,6 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 
-double msSince(Clock::time_point t0)
-{
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 gp::SurrogateParams surrogateParamsOf(const LocalizerParams& p, bool with_variance)
 {

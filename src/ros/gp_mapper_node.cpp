@@ -17,6 +17,7 @@
 #include <sstream>
 #include <utility>
 
+#include "active_jammer_localization/gp/elapsed.h"
 #include "active_jammer_localization/ros/param_reader.h"
 #include "active_jammer_localization/world/scenario.h"
 
@@ -714,7 +715,7 @@ void GpMapperNode::workerLoop()
         {
           ROS_ERROR_STREAM_THROTTLE(5.0, pnh_.getNamespace() << ": cannot build the output messages: " << e.what());
         }
-        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        const double ms = msSince(t0);
         std::lock_guard<std::mutex> relock(queue_mutex_);
         if (updated)
         {

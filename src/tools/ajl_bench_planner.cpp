@@ -27,6 +27,7 @@
 #include "active_jammer_localization/cli/command_line.h"
 #include "active_jammer_localization/field/field_map.h"
 #include "active_jammer_localization/field/ground_truth.h"
+#include "active_jammer_localization/gp/elapsed.h"
 #include "active_jammer_localization/gp/gp_regressor.h"
 #include "active_jammer_localization/gp/hyperparameter_fitter.h"
 #include "active_jammer_localization/planning/acquisition_cost_objective.h"
@@ -43,6 +44,7 @@ namespace gp = active_jammer_localization::gp;
 namespace field = active_jammer_localization::field;
 namespace acquisition = active_jammer_localization::acquisition;
 namespace cli = active_jammer_localization::cli;
+using active_jammer_localization::msSince;
 
 namespace
 {
@@ -78,11 +80,6 @@ double median(std::vector<double> v)
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double msSince(std::chrono::steady_clock::time_point t0)
-{
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 /** Obstacles from the scenario, each cell split into k x k cells; UCB from a GP on noisy field.csv readings. */
