@@ -121,6 +121,7 @@ ReadingStatus JammerLocalizer::addReading(const world::Reading& r)
   switch (world::checkReading(r, world_.geometry()))
   {
     case world::ReadingValidity::kNonFinite:
+    case world::ReadingValidity::kBadVariance:
       ++counters_.rejected_nonfinite;
       return ReadingStatus::kRejectedNonFinite;
     case world::ReadingValidity::kOffMap:

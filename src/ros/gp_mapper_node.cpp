@@ -351,8 +351,6 @@ void GpMapperNode::readingCallback(const RssReadingConstPtr& msg)
   {
     std::lock_guard<std::mutex> lock(queue_mutex_);
     ++status_.received;
-    const world::ReadingValidity validity =
-        transformed ? world::checkReading(r, world_.geometry()) : world::ReadingValidity::kValid;
     std::uint32_t* rejected = nullptr;  // the counter of the reason, when refused
     std::ostringstream reason;
     if (!stamp_problem.empty())
@@ -365,26 +363,30 @@ void GpMapperNode::readingCallback(const RssReadingConstPtr& msg)
       rejected = &status_.rejected_transform;
       reason << "frame '" << msg->header.frame_id << "' has no transform into " << frame_id_ << ": " << why;
     }
-    else if (variance_reported && !(msg->variance > 0.0 && std::isfinite(msg->variance)))
-    {
-      rejected = &status_.rejected_variance;
-      reason << "variance " << msg->variance << " (must be > 0 and finite; 0 or NaN = not reported)";
-    }
-    else if (validity == world::ReadingValidity::kOffMap)
-    {
-      rejected = &status_.rejected_off_map;
-      reason << "outside the grid";
-    }
-    else if (validity != world::ReadingValidity::kValid)
-    {
-      rejected = &status_.rejected_nonfinite;
-      reason << "NaN/inf position or value, or |value| > " << world::kMaxAbsDbm << " dBm";
-    }
-    else if (duplicates_.contains(r))
-    {
-      rejected = &status_.rejected_duplicate;
-      reason << "the same stamp, position and value as an accepted reading (a bag played twice?)";
-    }
+    else
+      switch (world::checkReading(r, world_.geometry()))
+      {
+        case world::ReadingValidity::kNonFinite:
+          rejected = &status_.rejected_nonfinite;
+          reason << "NaN/inf position or value, or |value| > " << world::kMaxAbsDbm << " dBm";
+          break;
+        case world::ReadingValidity::kBadVariance:
+          rejected = &status_.rejected_variance;
+          reason << "variance " << msg->variance << " (must be > 0 and finite; 0 or NaN = not reported)";
+          break;
+        case world::ReadingValidity::kOffMap:
+          rejected = &status_.rejected_off_map;
+          reason << "outside the grid";
+          break;
+        case world::ReadingValidity::kValid:
+          // The last check: insert() remembers the reading only when it is new, i.e. accepted.
+          if (!duplicates_.insert(r))
+          {
+            rejected = &status_.rejected_duplicate;
+            reason << "the same stamp, position and value as an accepted reading (a bag played twice?)";
+          }
+          break;
+      }
     if (rejected != nullptr)
     {
       ++*rejected;
@@ -417,7 +419,6 @@ bool GpMapperNode::recordReading(const world::Reading& r, bool log)
 {
   LogEvent e{LogEvent::Type::kReading, r};
   events_.push_back(e);
-  duplicates_.insert(r);
   return log && log_.append(e);
 }
 
@@ -752,6 +753,7 @@ void GpMapperNode::replay(const std::string& path, bool log_events)
         continue;
       }
       recordReading(e.reading, log_events);
+      duplicates_.insert(e.reading);  // a replayed reading sent again is a duplicate too
       waiting.push_back(Queued{e.reading, ros::Time::now(), Clock::now()});
     }
     else if (e.type == LogEvent::Type::kUpdate)

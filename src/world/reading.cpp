@@ -9,10 +9,10 @@ namespace world
 {
 ReadingValidity checkReading(const Reading& r, const GridGeometry& geometry)
 {
-  const bool variance_ok = std::isnan(r.variance) || (std::isfinite(r.variance) && r.variance > 0.0);
-  if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.rss_dbm) || std::abs(r.rss_dbm) > kMaxAbsDbm ||
-      !variance_ok)
+  if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.rss_dbm) || std::abs(r.rss_dbm) > kMaxAbsDbm)
     return ReadingValidity::kNonFinite;
+  if (!std::isnan(r.variance) && !(std::isfinite(r.variance) && r.variance > 0.0))
+    return ReadingValidity::kBadVariance;
   if (!geometry.contains(geometry.cellAt(r.x, r.y)))
     return ReadingValidity::kOffMap;
   return ReadingValidity::kValid;

@@ -57,7 +57,7 @@ TEST(Reading, NonFiniteValuesAndBadVariancesAreRejected)
   {
     r = at(0.0, 0.0);
     r.variance = v;
-    EXPECT_EQ(checkReading(r, geometry()), ReadingValidity::kNonFinite) << "variance " << v;
+    EXPECT_EQ(checkReading(r, geometry()), ReadingValidity::kBadVariance) << "variance " << v;
   }
   // No receiver reports more than kMaxAbsDbm in magnitude: implausible values are refused, the bound itself is not.
   for (double v : {kMaxAbsDbm + 1.0, -kMaxAbsDbm - 1.0, 1e300})

@@ -96,8 +96,7 @@ private:
   bool toMapFrame(const RssReading& msg, double& x, double& y, std::string& why) const;
   /** @brief Why a reading's stamp is refused (max_reading_age / max_reading_future); empty = accepted. */
   std::string stampProblem(const ros::Time& stamp, const ros::Time& now) const;
-  /** @brief Remember an accepted reading: events (save), the reading log, the duplicate check. Requires
-   *         queue_mutex_. @return logged */
+  /** @brief Remember an accepted reading: events (save), the reading log. Requires queue_mutex_. @return logged */
   bool recordReading(const world::Reading& reading, bool log);
   /** @brief addReading() of a batch into the model (readings_, best_rss_). Requires model_mutex_. */
   void addToModel(const std::vector<Queued>& batch);

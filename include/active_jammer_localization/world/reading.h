@@ -32,8 +32,9 @@ constexpr double kMaxAbsDbm = 1000.0;
 enum class ReadingValidity
 {
   kValid,
-  kNonFinite,  //!< NaN/inf position or value, |value| > kMaxAbsDbm, or a variance <= 0 or inf (NaN = not reported)
-  kOffMap      //!< position outside the grid
+  kNonFinite,    //!< NaN/inf position or value, or |value| > kMaxAbsDbm
+  kBadVariance,  //!< a variance <= 0 or inf (NaN = not reported)
+  kOffMap        //!< position outside the grid
 };
 
 /**
