@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "active_jammer_localization/ros/localizer_conversions.h"
 #include "active_jammer_localization/ros/param_reader.h"
 
 namespace active_jammer_localization
@@ -121,14 +122,7 @@ void AgentSimulatorNode::timerCallback(const ros::TimerEvent&)
 
 void AgentSimulatorNode::broadcast(const ros::Time& stamp)
 {
-  geometry_msgs::TransformStamped t;
-  t.header.stamp = stamp;
-  t.header.frame_id = frame_id_;
-  t.child_frame_id = robot_frame_;
-  t.transform.translation.x = x_;
-  t.transform.translation.y = y_;
-  t.transform.rotation.z = std::sin(0.5 * yaw_);
-  t.transform.rotation.w = std::cos(0.5 * yaw_);
+  const geometry_msgs::TransformStamped t = toPlanarTransform(frame_id_, robot_frame_, x_, y_, yaw_, stamp);
   broadcaster_.sendTransform(t);
   geometry_msgs::PoseStamped p;
   p.header = t.header;

@@ -230,6 +230,20 @@ nav_msgs::Path toPath(const world::GridGeometry& geometry, const std::vector<wor
   return path;
 }
 
+geometry_msgs::TransformStamped toPlanarTransform(const std::string& frame_id, const std::string& child, double x,
+                                                  double y, double yaw, const ros::Time& stamp)
+{
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = stamp;
+  t.header.frame_id = frame_id;
+  t.child_frame_id = child;
+  t.transform.translation.x = x;
+  t.transform.translation.y = y;
+  t.transform.rotation.z = std::sin(0.5 * yaw);
+  t.transform.rotation.w = std::cos(0.5 * yaw);
+  return t;
+}
+
 JammerEstimate toEstimateMsg(const localization::Estimates& e, double boe_rss_dbm, long readings, int update,
                              const std::string& frame_id, const ros::Time& stamp)
 {

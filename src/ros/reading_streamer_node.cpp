@@ -11,6 +11,7 @@
 
 #include "active_jammer_localization/field/ground_truth.h"
 #include "active_jammer_localization/ros/field_simulator_node.h"
+#include "active_jammer_localization/ros/localizer_conversions.h"
 #include "active_jammer_localization/ros/param_reader.h"
 #include "active_jammer_localization/ros/timing_window.h"
 
@@ -143,14 +144,7 @@ int ReadingStreamerNode::run()
   const std::string map_frame = world_.scenario().frame_id.empty() ? "map" : world_.scenario().frame_id;
   std::normal_distribution<double> jitter(0.0, tf_jitter_m_);
   auto sendPose = [&](double x, double y, const ros::Time& stamp) {
-    geometry_msgs::TransformStamped t;
-    t.header.stamp = stamp;
-    t.header.frame_id = map_frame;
-    t.child_frame_id = base_frame_;
-    t.transform.translation.x = x;
-    t.transform.translation.y = y;
-    t.transform.rotation.w = 1.0;
-    tf_broadcaster_->sendTransform(t);
+    tf_broadcaster_->sendTransform(toPlanarTransform(map_frame, base_frame_, x, y, 0.0, stamp));
   };
   if (use_tf_)
   {

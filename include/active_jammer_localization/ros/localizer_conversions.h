@@ -7,6 +7,7 @@
 #include <active_jammer_localization/JammerEstimate.h>
 #include <geometry_msgs/Point.h>
 #include <geometry_msgs/PoseArray.h>
+#include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
 #include <ros/node_handle.h>
@@ -69,6 +70,10 @@ geometry_msgs::Point cellCenter(const world::GridGeometry& geometry, const world
 /** @brief Cells as a nav_msgs/Path of cell centres (orientation along the direction of travel). */
 nav_msgs::Path toPath(const world::GridGeometry& geometry, const std::vector<world::Cell>& cells,
                       const std::string& frame_id, const ros::Time& stamp);
+
+/** @brief A robot pose on the ground plane as a transform frame_id -> child: (x, y) [m], heading yaw [rad]. */
+geometry_msgs::TransformStamped toPlanarTransform(const std::string& frame_id, const std::string& child, double x,
+                                                  double y, double yaw, const ros::Time& stamp);
 
 /** @brief The localizer's estimates as a JammerEstimate message (the single estimate and the jammer list). */
 JammerEstimate toEstimateMsg(const localization::Estimates& estimates, double boe_rss_dbm, long readings, int update,
