@@ -10,11 +10,12 @@
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
 
-#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <mutex>
 #include <string>
+
+#include "active_jammer_localization/ros/localizer_conversions.h"
 
 namespace ajl_ros_test
 {
@@ -34,15 +35,7 @@ inline bool waitUntil(const std::function<bool()>& done, double timeout_s)
 /** @brief map -> child at (x, y) [m] with heading yaw [rad], stamped now. */
 inline geometry_msgs::TransformStamped planarTransform(const std::string& child, double x, double y, double yaw = 0.0)
 {
-  geometry_msgs::TransformStamped t;
-  t.header.stamp = ros::Time::now();
-  t.header.frame_id = "map";
-  t.child_frame_id = child;
-  t.transform.translation.x = x;
-  t.transform.translation.y = y;
-  t.transform.rotation.z = std::sin(0.5 * yaw);
-  t.transform.rotation.w = std::cos(0.5 * yaw);
-  return t;
+  return active_jammer_localization::toPlanarTransform("map", child, x, y, yaw, ros::Time::now());
 }
 
 /** @brief Keeps the latest message of a topic (the test spins asynchronously). */
