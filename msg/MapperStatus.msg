@@ -13,7 +13,7 @@ uint32 rejected_stamp         # stamp older than ~max_reading_age or further tha
 uint32 rejected_duplicate     # bit-identical to an accepted reading (a bag played twice; ~duplicate_window)
 uint32 variance_not_reported  # accepted readings without a variance (0 or NaN): the model's nominal noise is used
 uint32 logged                 # accepted readings written (and flushed) to the reading log (0 when it is off)
-uint32 queued                 # accepted readings in the node's queue, not yet in the model
+uint32 queued                 # accepted readings not yet in `readings` (in the node's queue or the running update)
 uint32 outside_feasible       # readings in the model whose cell is an obstacle/courtyard (not in F)
 uint32 readings               # readings in the model
 uint32 pending                # readings in the model that no successful update has ingested yet (a failed update)

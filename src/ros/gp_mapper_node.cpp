@@ -408,7 +408,7 @@ void GpMapperNode::readingCallback(const RssReadingConstPtr& msg)
       if (recordReading(r, true))
         ++status_.logged;
       queue_.push_back(Queued{r, stamp, Clock::now()});
-      status_.queued = static_cast<std::uint32_t>(queue_.size());
+      status_.queued = static_cast<std::uint32_t>(queue_.size() + in_update_);
     }
   }
   queue_cv_.notify_one();
@@ -503,6 +503,7 @@ void GpMapperNode::syncModelCounters()
   status_.refits = refits;
   status_.fit_failures = failures;
   status_.jammers = static_cast<std::uint32_t>(L.estimates().jammers.size());
+  in_update_ = 0;  // the running update's readings are counted in `readings` now
   status_.queued = static_cast<std::uint32_t>(queue_.size());
 }
 
@@ -693,7 +694,7 @@ void GpMapperNode::workerLoop()
         batch.assign(std::make_move_iterator(queue_.begin()),
                      std::make_move_iterator(queue_.begin() + static_cast<std::ptrdiff_t>(n)));
         queue_.erase(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(n));
-        status_.queued = static_cast<std::uint32_t>(queue_.size());
+        in_update_ = n;  // still `queued` in the status until the update counts them in `readings`
         if (n > 0)
         {
           // Readings of the next batch may be logged already: the mark says how many readings this update takes.

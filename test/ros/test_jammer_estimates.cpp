@@ -113,7 +113,7 @@ TEST(JammerEstimates, BothJammersArePublished)
   ASSERT_TRUE(waitUntil(
       [&] {
         const auto s = status.get();
-        return s && s->received == n && s->queued == 0 && s->pending == 0 && s->updates > 0;
+        return s && s->received == n && s->readings == n && s->queued == 0 && s->pending == 0 && s->updates > 0;
       },
       90.0))
       << "gp_mapper did not take the " << n << " readings";

@@ -181,6 +181,7 @@ private:
   std::condition_variable queue_cv_;
   // --- guarded by queue_mutex_ ---
   std::deque<Queued> queue_;
+  std::size_t in_update_ = 0;             // readings the running update took from queue_, not yet counted in the model
   std::vector<LogEvent> events_;          // since the last reset: what save writes (reading and update marks)
   ReadingLog log_;
   DuplicateReadingFilter duplicates_;     // the accepted readings since the last reset (duplicate_window of them)
