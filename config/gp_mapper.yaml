@@ -130,3 +130,5 @@ kappa: 2.0
 # Most jammer estimates the localizer reports per update (0 when every reading is at the floor). Range: >= 1. Default
 # 4.
 max_jammers: 4
+# Keep searching for further jammers once the first estimate is measured out (docs/LOCALIZATION.md). Default false.
+search_jammers: false

@@ -202,7 +202,9 @@ cli::CommandLine commandLine()
          if (!(std::isfinite(v) && v > 0.0))
            throw cli::UsageError("--lobe-ref-distance must be finite and > 0 metres (got " + cli::valueText(v) + ")");
        }),
-       described("reference distance of the free-space envelope [m]", &LP::lobe_ref_distance_m).c_str());
+       described("reference distance of the free-space envelope [m]", &LP::lobe_ref_distance_m).c_str())
+      ("search-jammers", po::value<cli::OnOff>()->value_name("on|off"),
+       described("keep searching for further jammers once the first is measured out", &LP::search_jammers).c_str());
 
   const Sensing sensing;
   cl.group("Sensing and receiver noise").add_options()
@@ -370,6 +372,7 @@ EvalOptions parseEvalArgs(const std::vector<std::string>& args)
   override(vm, "peak-floor-margin", p.peak_floor_margin_db);
   override(vm, "lobe-margin", p.lobe_margin_db);
   override(vm, "lobe-ref-distance", p.lobe_ref_distance_m);
+  overrideSwitch(vm, "search-jammers", p.search_jammers);
   Sensing& s = o.sensing;
   s.mode = sensingModeFromString(vm["sensing"].as<std::string>());
   override(vm, "reading-spacing", s.reading_spacing_m);

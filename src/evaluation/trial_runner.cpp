@@ -204,8 +204,8 @@ std::vector<IterationRow> TrialRunner::run(const TrialTask& task) const
       for (const world::Cell& c : s.waypoints)
         measure(c, n, true);
     loc.update();
-    // exploit column: 0 = acquisition target, 1 = exploitation step, 2 = local exploitation step.
-    record(n, msSince(t0), s.exploit ? 1 : (s.local ? 2 : 0));
+    // exploit column: 0 = acquisition target, 1 = exploitation step, 2 = local exploitation step, 3 = search.
+    record(n, msSince(t0), s.exploit ? 1 : (s.local ? 2 : (s.search ? 3 : 0)));
   }
   return rows;
 }

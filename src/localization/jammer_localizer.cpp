@@ -260,38 +260,112 @@ void JammerLocalizer::computeEstimates()
   estimates_ = std::move(e);
 }
 
-int JammerLocalizer::localTarget(double best_y) const
+std::vector<int> JammerLocalizer::unmeasuredAbove(const Estimate& peak, double level) const
 {
   const Eigen::VectorXd& mean = posteriorMean();
   const Eigen::VectorXd& variance = posteriorVariance();
   const world::FeasibleSet& F = world_.feasibleSet();
   const world::GridGeometry& g = world_.geometry();
-  const Estimate& sme = estimates_.sme;
-  if (!sme.valid || best_reading_ < 0 || variance.size() != mean.size())
-    return -1;
-  // Only when the peak is within one iteration's budget of the agent: interleaving a far local target with far
-  // global ones makes the budget-cut paths oscillate between the two and measure neither.
-  const world::Cell& a = F.cell(static_cast<std::size_t>(agent_));
-  const double budget_m = params_.budget_steps * g.resolution;
-  if (std::hypot(g.centerX(a.i) - sme.x, g.centerY(a.j) - sme.y) > budget_m)
-    return -1;
+  std::vector<int> out;
+  if (!peak.valid || variance.size() != mean.size())
+    return out;
   const int reach = static_cast<int>(std::ceil(params_.local_radius_m / g.resolution));
-  int best = -1;
   for (int dj = -reach; dj <= reach; ++dj)
     for (int di = -reach; di <= reach; ++di)
     {
       if (std::hypot(di * g.resolution, dj * g.resolution) > params_.local_radius_m)
         continue;
-      const int k = F.indexOf(world::Cell{sme.cell.i + di, sme.cell.j + dj});
+      const int k = F.indexOf(world::Cell{peak.cell.i + di, peak.cell.j + dj});
       if (k < 0 || k == agent_ || visits_[k] > 0)
         continue;
-      // Only where the surrogate still allows a reading above the best one.
-      if (mean[k] + params_.kappa * std::sqrt(std::max(variance[k], 0.0)) <= best_y)
-        continue;
-      if (best < 0 || acquisition_map_[k] > acquisition_map_[best])
-        best = k;
+      if (mean[k] + params_.kappa * std::sqrt(std::max(variance[k], 0.0)) > level)
+        out.push_back(k);
     }
+  return out;
+}
+
+int JammerLocalizer::localTarget(const Estimate& peak, double level) const
+{
+  const world::FeasibleSet& F = world_.feasibleSet();
+  const world::GridGeometry& g = world_.geometry();
+  if (!peak.valid || best_reading_ < 0)
+    return -1;
+  // Only when the peak is within one iteration's budget of the agent: interleaving a far local target with far
+  // global ones makes the budget-cut paths oscillate between the two and measure neither.
+  const world::Cell& a = F.cell(static_cast<std::size_t>(agent_));
+  const double budget_m = params_.budget_steps * g.resolution;
+  if (std::hypot(g.centerX(a.i) - peak.x, g.centerY(a.j) - peak.y) > budget_m)
+    return -1;
+  int best = -1;
+  for (int k : unmeasuredAbove(peak, level))
+    if (best < 0 || acquisition_map_[k] > acquisition_map_[best])
+      best = k;
   return best;
+}
+
+bool JammerLocalizer::peakFinished(const JammerEstimate& e) const
+{
+  return e.boe.valid && e.sme.valid &&
+         std::hypot(e.boe.x - e.sme.x, e.boe.y - e.sme.y) <= params_.exploit_radius_m &&
+         unmeasuredAbove(e.sme, e.peak_dbm).empty();
+}
+
+bool JammerLocalizer::searchFurther(AcquireResult& out)
+{
+  const std::vector<JammerEstimate>& jammers = estimates_.jammers;
+  if (jammers.empty() || !peakFinished(jammers.front()))
+    return false;  // no jammer yet, or the first is not measured out: the usual steps
+  std::vector<const JammerEstimate*> finished;
+  const JammerEstimate* unfinished = nullptr;
+  for (const JammerEstimate& e : jammers)
+  {
+    if (peakFinished(e))
+      finished.push_back(&e);
+    else if (unfinished == nullptr)
+      unfinished = &e;
+  }
+  if (unfinished != nullptr)
+  {
+    const int local = localTarget(unfinished->sme, unfinished->peak_dbm);
+    if (local >= 0)
+    {
+      out.target = world_.feasibleSet().cell(static_cast<std::size_t>(local));
+      out.search = true;
+      return true;
+    }
+  }
+  else if (static_cast<int>(jammers.size()) >= params_.max_jammers)
+    return false;
+  // Where could the list still gain a jammer? Where the UCB exceeds the floor test and the lobe test of every
+  // finished estimate (PeakFinder would report nothing below them); elsewhere the field is explained.
+  const Eigen::VectorXd& mean = posteriorMean();
+  const Eigen::VectorXd& variance = posteriorVariance();
+  const world::FeasibleSet& F = world_.feasibleSet();
+  const world::GridGeometry& g = world_.geometry();
+  const double floor_level =
+      floor_ ? *floor_ + params_.peak_floor_margin_db : -std::numeric_limits<double>::infinity();
+  const double r0 = params_.lobe_ref_distance_m;
+  Eigen::VectorXd unexplained(mean.size());
+  double best = -std::numeric_limits<double>::infinity();
+  for (Eigen::Index k = 0; k < mean.size(); ++k)
+  {
+    const world::Cell& c = F.cell(static_cast<std::size_t>(k));
+    double explained = floor_level;
+    for (const JammerEstimate* e : finished)
+    {
+      const double d = std::hypot(g.centerX(c.i) - e->boe.x, g.centerY(c.j) - e->boe.y);
+      explained = std::max(explained, e->peak_dbm - 20.0 * std::log10(std::max(d, r0) / r0) + params_.lobe_margin_db);
+    }
+    unexplained[k] = mean[k] + params_.kappa * std::sqrt(std::max(variance[k], 0.0)) - explained;
+    if (!std::isfinite(unexplained[k]))
+      unexplained[k] = -std::numeric_limits<double>::max();
+    best = std::max(best, unexplained[k]);
+  }
+  if (!(best > 0.0))
+    return false;  // nothing left that could hold a reportable jammer: refine what was found
+  acquisition_map_ = std::move(unexplained);
+  out.search = true;
+  return true;
 }
 
 AcquireResult JammerLocalizer::acquire()
@@ -332,8 +406,12 @@ AcquireResult JammerLocalizer::acquire()
     // Exploit only when the small region is backed by data: the best reading lies inside the exploit disc.
     const bool backed = e.boe.valid && e.sme.valid &&
                         std::hypot(e.boe.x - e.sme.x, e.boe.y - e.sme.y) <= params_.exploit_radius_m;
-    if (params_.exploit && backed && !e.region.empty() && std::isfinite(e.region_radius_m) &&
-        e.region_radius_m <= params_.exploit_radius_m)
+    if (params_.search_jammers && searchFurther(out))
+    {
+      // The search set the map or the target; exploitation waits until it has nothing left to do.
+    }
+    else if (params_.exploit && backed && !e.region.empty() && std::isfinite(e.region_radius_m) &&
+             e.region_radius_m <= params_.exploit_radius_m)
     {
       // Exploitation: the highest-mean unmeasured cell of the small credible region (else its best acquisition).
       int best = -1;
@@ -353,7 +431,7 @@ AcquireResult JammerLocalizer::acquire()
     else if (params_.local_every > 0 && backed && updates_ % params_.local_every == 0 &&
              (params_.local_patience == 0 || local_failures_ < params_.local_patience))
     {
-      const int local = localTarget(best_y);
+      const int local = localTarget(e.sme, best_y);
       if (local >= 0)
       {
         out.target = F.cell(static_cast<std::size_t>(local));
@@ -387,6 +465,7 @@ StepResult JammerLocalizer::plan()
   out.length_m = r.length_m;
   out.exploit = a.exploit;
   out.local = a.local;
+  out.search = a.search;
   return out;
 }
 

@@ -257,6 +257,9 @@ std::vector<ParamSpec> buildTable()
            "Most jammer estimates the localizer reports per update (0 when every reading is at the floor)")
           .def(4)
           .atLeast(1),
+      Spec("search_jammers", kGpMapper, kBool,
+           "Keep searching for further jammers once the first estimate is measured out (docs/LOCALIZATION.md)")
+          .def(false),
 
       // --- aucb_planner ---
       Spec("strategy", kAucbPlanner, kString,

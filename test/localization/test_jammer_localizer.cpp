@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -291,6 +292,92 @@ TEST(JammerLocalizer, LocalExploitationGivesUpAfterPatienceWithoutANewBest)
   EXPECT_TRUE(local[1]);
   EXPECT_FALSE(local[2]);
   EXPECT_FALSE(local[3]);
+}
+
+namespace
+{
+/** @brief A jammer at F index `peak` measured out: a reading at every F cell within radius_m of it, -45 dBm at the
+ *         peak falling 20 dB per decade of distance; the rest of F unmeasured. */
+void measureOutPeak(JammerLocalizer& loc, const world::WorldModel& w, int peak, double radius_m)
+{
+  const world::FeasibleSet& F = w.feasibleSet();
+  const world::GridGeometry& g = w.geometry();
+  const world::Cell pc = F.cell(peak);
+  for (std::size_t k = 0; k < F.size(); ++k)
+  {
+    const world::Cell c = F.cell(k);
+    const double d = std::hypot(c.i - pc.i, c.j - pc.j) * g.resolution;
+    if (d <= radius_m)
+      loc.addReading(at(w, static_cast<int>(k), -45.0 - 20.0 * std::log10(std::max(d, 1.0))));
+  }
+}
+}  // namespace
+
+TEST(JammerLocalizer, SearchLeavesAMeasuredOutPeakForWhereAJammerCanStillBe)
+{
+  const world::WorldModel& w = tinyWorld();
+  const world::FeasibleSet& F = w.feasibleSet();
+  const world::GridGeometry& g = w.geometry();
+  const int peak = static_cast<int>(F.size()) / 3;
+  const world::Cell pc = F.cell(peak);
+  LocalizerParams p = bestProfile();
+  p.search_jammers = true;
+  p.lobe_margin_db = 10.0;  // the unmeasured far cells stay unexplained on this small map
+  auto measuredOut = [&](const LocalizerParams& params) {
+    auto loc = std::make_unique<JammerLocalizer>(w, params, pc);
+    measureOutPeak(*loc, w, peak, params.local_radius_m + 4.0);
+    EXPECT_TRUE(loc->update());
+    return loc;
+  };
+
+  auto on = measuredOut(p);
+  ASSERT_FALSE(on->estimates().jammers.empty());
+  EXPECT_EQ(on->estimates().jammers.front().boe.cell, pc);
+  const AcquireResult a = on->acquire();
+  EXPECT_TRUE(a.search);
+  EXPECT_FALSE(a.exploit);
+  EXPECT_FALSE(a.local);
+  EXPECT_FALSE(a.target.has_value());  // the strategy plans to the map's maximum
+  // The map is the unexplained UCB: negative at the measured-out peak, positive at its maximum, away from the peak.
+  const Eigen::VectorXd& m = on->acquisitionMap();
+  ASSERT_EQ(m.size(), static_cast<Eigen::Index>(F.size()));
+  Eigen::Index top = 0;
+  m.maxCoeff(&top);
+  EXPECT_LT(m[peak], 0.0);
+  EXPECT_GT(m[top], 0.0);
+  const world::Cell tc = F.cell(static_cast<std::size_t>(top));
+  EXPECT_GT(std::hypot(tc.i - pc.i, tc.j - pc.j) * g.resolution, p.local_radius_m);
+  const StepResult s = on->plan();
+  EXPECT_TRUE(s.search);
+
+  // Off: the usual steps (the acquisition's map, no search).
+  LocalizerParams off = p;
+  off.search_jammers = false;
+  EXPECT_FALSE(measuredOut(off)->acquire().search);
+  // A lobe test that explains every cell: nothing left to search for.
+  LocalizerParams explained = p;
+  explained.lobe_margin_db = 1000.0;
+  EXPECT_FALSE(measuredOut(explained)->acquire().search);
+  // A peak not measured out yet (its surroundings unmeasured): the usual steps first.
+  auto fresh = std::make_unique<JammerLocalizer>(w, p, pc);
+  measureOutPeak(*fresh, w, peak, 0.0);
+  addBump(*fresh, w, peak, 30);
+  ASSERT_TRUE(fresh->update());
+  EXPECT_FALSE(fresh->acquire().search);
+}
+
+TEST(JammerLocalizer, SearchHasNothingToDoWithoutAJammer)
+{
+  const world::WorldModel& w = tinyWorld();
+  const world::FeasibleSet& F = w.feasibleSet();
+  LocalizerParams p = bestProfile();
+  p.search_jammers = true;
+  JammerLocalizer loc(w, p, F.cell(0));
+  for (int k = 0; k < static_cast<int>(F.size()); k += 40)
+    loc.addReading(at(w, k, -110.0));  // every reading at the floor: no estimate
+  ASSERT_TRUE(loc.update());
+  EXPECT_TRUE(loc.estimates().jammers.empty());
+  EXPECT_FALSE(loc.acquire().search);
 }
 
 TEST(JammerLocalizer, AcquireIsPlanWithoutThePath)

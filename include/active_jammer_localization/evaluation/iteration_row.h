@@ -34,7 +34,7 @@ struct IterationRow
   double theta_m = std::numeric_limits<double>::quiet_NaN();   //!< physics-mean estimate error [m]
   double kappa = std::numeric_limits<double>::quiet_NaN();     //!< UCB kappa of the trial
   double region_m = std::numeric_limits<double>::quiet_NaN();  //!< credible-region radius [m]
-  int exploit = 0;  //!< 0 acquisition target, 1 exploitation step, 2 local exploitation step
+  int exploit = 0;  //!< 0 acquisition target, 1 exploitation step, 2 local exploitation step, 3 search
   int stop = 0;     //!< 1 when the stop rule held
   double refit_ms = std::numeric_limits<double>::quiet_NaN();
   double posterior_ms = std::numeric_limits<double>::quiet_NaN();

@@ -79,6 +79,9 @@ struct AcquireResult
   std::optional<world::Cell> target;
   bool exploit = false;  //!< the exploitation step chose the target
   bool local = false;    //!< the local exploitation step chose the target
+  /** @brief The search for further jammers (LocalizerParams::search_jammers) set the acquisition map (the
+   *         unexplained UCB) or the target (the local step at a newer, unfinished estimate). */
+  bool search = false;
 };
 
 /** @brief Outcome of one plan() (or step()). */
@@ -92,6 +95,7 @@ struct StepResult
   double length_m = 0.0;                    //!< walked this step [m]
   bool exploit = false;                     //!< the exploitation step chose the target
   bool local = false;                       //!< the local exploitation step chose the target
+  bool search = false;                      //!< the search for further jammers chose the map or target
 };
 
 /**
@@ -185,9 +189,20 @@ private:
   /** @brief The unfitted regressor (two-scale kernel, the configured mean) every cold refit starts from. */
   gp::GpRegressor makeRegressor() const;
   void computeEstimates();
-  /** @brief F index of the local exploitation target (LocalizerParams::local_every), -1 if none qualifies.
-   *  @param[in] best_y the best reading so far [dBm] (acquire() has it already) */
-  int localTarget(double best_y) const;
+  /** @brief F index of the local exploitation target around a peak (LocalizerParams::local_every), -1 if none
+   *         qualifies: the highest-acquisition cell of unmeasuredAbove(peak, level) within one budget of the agent.
+   *  @param[in] level the best reading of that peak [dBm] */
+  int localTarget(const Estimate& peak, double level) const;
+  /** @brief Unmeasured F cells (not the agent's) within local_radius_m of peak whose UCB mean + kappa sigma still
+   *         exceeds level [dBm]: where a reading can still beat the peak's best one. */
+  std::vector<int> unmeasuredAbove(const Estimate& peak, double level) const;
+  /** @brief A jammer estimate whose peak is measured out: its best reading lies within exploit_radius_m of its
+   *         mean's peak and unmeasuredAbove() is empty around it. */
+  bool peakFinished(const JammerEstimate& e) const;
+  /** @brief The search for further jammers (LocalizerParams::search_jammers; docs/LOCALIZATION.md): once the first
+   *         estimate is finished, refine a newer unfinished one, else replace the acquisition map by the
+   *         unexplained UCB. @return false when it has nothing to do (the usual steps apply). */
+  bool searchFurther(AcquireResult& out);
   Estimate cellEstimate(const world::Cell& c) const;
 
   const world::WorldModel& world_;

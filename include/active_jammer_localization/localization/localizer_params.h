@@ -98,6 +98,14 @@ struct LocalizerParams : gp::RefitParams, gp::ModelBounds, PeakParams
 
   // --- Several jammers (ours): the inherited PeakParams fields max_jammers, peak_prominence_db,
   // peak_floor_margin_db, lobe_ref_distance_m, lobe_margin_db (the same in both profiles) only read the model.
+  /** @brief Keep searching once the first jammer estimate is measured out (its best reading within
+   *         exploit_radius_m of its peak, no unmeasured cell within local_radius_m whose UCB beats that reading):
+   *         refine a newer unfinished estimate with the local step, else plan on the unexplained UCB, mean + kappa
+   *         sigma minus the highest of the floor test (floor + peak_floor_margin_db) and the lobe test (free-space
+   *         envelope + lobe_margin_db) of the finished estimates, while it is positive somewhere (a jammer the list
+   *         would report can still be there) and the list has fewer than max_jammers (docs/LOCALIZATION.md,
+   *         "Searching for further jammers"). Acquisition strategies only. [false] */
+  bool search_jammers = false;
 
   // --- Stop rule (reported, the evaluation always runs `iterations`) ---
   int stop_window = 10;             //!< SME estimate within stop_radius_m for this many updates [10]
