@@ -342,9 +342,7 @@ bool JammerLocalizer::searchFurther(AcquireResult& out)
   const Eigen::VectorXd& variance = posteriorVariance();
   const world::FeasibleSet& F = world_.feasibleSet();
   const world::GridGeometry& g = world_.geometry();
-  const double floor_level =
-      floor_ ? *floor_ + params_.peak_floor_margin_db : -std::numeric_limits<double>::infinity();
-  const double r0 = params_.lobe_ref_distance_m;
+  const double floor_level = peak_finder_.floorLevel();
   Eigen::VectorXd unexplained(mean.size());
   double best = -std::numeric_limits<double>::infinity();
   for (Eigen::Index k = 0; k < mean.size(); ++k)
@@ -352,10 +350,7 @@ bool JammerLocalizer::searchFurther(AcquireResult& out)
     const world::Cell& c = F.cell(static_cast<std::size_t>(k));
     double explained = floor_level;
     for (const JammerEstimate* e : finished)
-    {
-      const double d = std::hypot(g.centerX(c.i) - e->boe.x, g.centerY(c.j) - e->boe.y);
-      explained = std::max(explained, e->peak_dbm - 20.0 * std::log10(std::max(d, r0) / r0) + params_.lobe_margin_db);
-    }
+      explained = std::max(explained, peak_finder_.lobeLevel(*e, g.centerX(c.i), g.centerY(c.j)));
     unexplained[k] = mean[k] + params_.kappa * std::sqrt(std::max(variance[k], 0.0)) - explained;
     if (!std::isfinite(unexplained[k]))
       unexplained[k] = -std::numeric_limits<double>::max();

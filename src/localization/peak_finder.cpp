@@ -88,6 +88,18 @@ void PeakFinder::validate(const PeakParams& p)
   require(std::isfinite(p.lobe_margin_db), "lobe_margin_db must be finite");
 }
 
+double PeakFinder::floorLevel() const
+{
+  return floor_ ? *floor_ + params_.peak_floor_margin_db : -std::numeric_limits<double>::infinity();
+}
+
+double PeakFinder::lobeLevel(const JammerEstimate& s, double x, double y) const
+{
+  const double r0 = params_.lobe_ref_distance_m;
+  const double d = std::hypot(x - s.boe.x, y - s.boe.y);
+  return s.peak_dbm - 20.0 * std::log10(std::max(d, r0) / r0) + params_.lobe_margin_db;
+}
+
 Estimate PeakFinder::cellEstimate(const world::Cell& c) const
 {
   Estimate e;
@@ -215,7 +227,7 @@ std::vector<JammerEstimate> PeakFinder::find(const Eigen::VectorXd& mean, const 
       best = static_cast<int>(r);
   if (best < 0)
     return out;
-  const double floor_level = floor_ ? *floor_ + params_.peak_floor_margin_db : -std::numeric_limits<double>::infinity();
+  const double floor_level = floorLevel();
   // Every reading at the floor: no jammer (checked first: it saves the flooding).
   if (!(readings[best].rss_dbm >= floor_level))
     return out;
@@ -258,7 +270,6 @@ std::vector<JammerEstimate> PeakFinder::find(const Eigen::VectorXd& mean, const 
   std::stable_sort(others.begin(), others.end(), [&](std::size_t a, std::size_t b) {
     return readings[basin_best[a]].rss_dbm > readings[basin_best[b]].rss_dbm;
   });
-  const double r0 = params_.lobe_ref_distance_m;
   for (std::size_t c : others)
   {
     if (static_cast<int>(out.size()) >= params_.max_jammers)
@@ -272,9 +283,7 @@ std::vector<JammerEstimate> PeakFinder::find(const Eigen::VectorXd& mean, const 
     bool lobe = false;
     for (const JammerEstimate& s : out)
     {
-      const double d = std::hypot(e.boe.x - s.boe.x, e.boe.y - s.boe.y);
-      const double envelope = s.peak_dbm - 20.0 * std::log10(std::max(d, r0) / r0);
-      if (reading.rss_dbm <= envelope + params_.lobe_margin_db)
+      if (reading.rss_dbm <= lobeLevel(s, e.boe.x, e.boe.y))
       {
         lobe = true;
         break;

@@ -112,6 +112,11 @@ public:
                                    const std::vector<PeakReading>& readings, double region_beta) const;
 
   const PeakParams& params() const { return params_; }
+  /** @brief floor + peak_floor_margin_db: a jammer's best reading lies above it (-inf without a floor). */
+  double floorLevel() const;
+  /** @brief The lobe test's level at (x, y): the free-space envelope of the stronger estimate s plus lobe_margin_db;
+   *         a peak read there at or below it is a lobe of s. */
+  double lobeLevel(const JammerEstimate& s, double x, double y) const;
 
 private:
   Estimate cellEstimate(const world::Cell& c) const;
