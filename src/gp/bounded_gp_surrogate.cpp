@@ -57,6 +57,11 @@ const Eigen::VectorXd& BoundedGpSurrogate::variance() const
   return exact_ ? exact_->variance() : cache_->variance();
 }
 
+Eigen::VectorXd BoundedGpSurrogate::varianceAfter(const std::vector<int>& at) const
+{
+  return exact_ ? exact_->varianceAfter(at) : cache_->varianceAfter(gp_, at);
+}
+
 const GpRegressor& BoundedGpSurrogate::model() const
 {
   return exact_ ? exact_->model() : gp_;

@@ -149,6 +149,44 @@ void PosteriorCache::append(const GpRegressor& gp)
   finish();
 }
 
+Eigen::VectorXd PosteriorCache::varianceAfter(const GpRegressor& gp, const std::vector<int>& at) const
+{
+  if (!with_variance_)
+    throw std::logic_error("PosteriorCache::varianceAfter: built without variance");
+  if (gp.hyperparameters() != hyperparameters_ && n_ > 0)
+    throw std::logic_error("PosteriorCache::varianceAfter: the regressor was refitted since rebuild()");
+  if (at.empty())
+    return variance_;
+  const Eigen::Index m = static_cast<Eigen::Index>(at.size());
+  Eigen::MatrixXd Xa(m, query_.cols());
+  for (Eigen::Index j = 0; j < m; ++j)
+  {
+    if (at[j] < 0 || at[j] >= query_.rows())
+      throw std::out_of_range("PosteriorCache::varianceAfter: query index " + std::to_string(at[j]) +
+                              " outside [0, " + std::to_string(query_.rows()) + ")");
+    Xa.row(j) = query_.row(at[j]);
+  }
+  // Posterior covariance of Q with the rows `at`, standardised: k(Q, A) - V^T V_A.
+  Eigen::MatrixXd C = gp.kernel().cross(query_, Xa);
+  if (n_ > 0)
+  {
+    Eigen::MatrixXf Va(n_, m);
+    for (Eigen::Index j = 0; j < m; ++j)
+      Va.col(j) = V_.topRows(n_).col(at[j]);
+    C.noalias() -= (V_.topRows(n_).transpose() * Va).cast<double>();
+  }
+  Eigen::MatrixXd S(m, m);
+  for (Eigen::Index j = 0; j < m; ++j)
+    S.row(j) = C.row(at[j]);
+  S = 0.5 * (S + S.transpose()).eval();
+  S.diagonal().array() += gp.noiseVariance() + gp.params().alpha;
+  factorLower(gp, S);
+  // B = C L_S^-T: the variance drops by the squared row norms of B.
+  const Eigen::MatrixXd B = S.triangularView<Eigen::Lower>().solve(C.transpose()).transpose();
+  const Eigen::VectorXd v = n_ == 0 ? prior_var_ : var_std_;
+  return ((v - B.rowwise().squaredNorm()).array().max(0.0) * scaling_.scale * scaling_.scale).matrix();
+}
+
 void PosteriorCache::finish()
 {
   Eigen::VectorXd mu;

@@ -135,3 +135,40 @@ TEST(PosteriorCache, AppendAfterARefitOrWrongQueryIsAnError)
   EXPECT_THROW(cache.append(gp), std::logic_error);
   EXPECT_THROW(PosteriorCache(Eigen::MatrixXd::Zero(2, 2), true, 4).rebuild(gp), std::invalid_argument);
 }
+
+TEST(PosteriorCache, VarianceAfterHallucinatedReadingsEqualsTheVarianceAfterRealOnes)
+{
+  std::mt19937 rng(9);
+  const Eigen::MatrixXd X = randomRows(25, rng);
+  const Eigen::VectorXd y = field(X, rng);
+  const Eigen::MatrixXd Q = randomRows(200, rng);
+  GpRegressor gp;
+  gp.fit(X, y);
+  HyperparameterFitter().fit(gp);
+  PosteriorCache cache(Q, true, 40);
+  cache.rebuild(gp);
+  const std::vector<int> at{17, 150, 17};  // a repeated row = two readings there
+  const Eigen::VectorXd after = cache.varianceAfter(gp, at);
+
+  // The same readings for real (values do not matter for the variance): the variance must match.
+  Eigen::MatrixXd Xa(3, 3);
+  Eigen::VectorXd ya(3);
+  for (int j = 0; j < 3; ++j)
+  {
+    Xa.row(j) = Q.row(at[j]);
+    ya[j] = cache.mean()[at[j]];
+  }
+  GpRegressor real = gp;
+  real.addPoints(Xa, ya);
+  PosteriorCache appended = cache;
+  appended.append(real);
+  EXPECT_LT((after - appended.variance()).cwiseAbs().maxCoeff(), 1e-3 * cache.variance().maxCoeff());
+  EXPECT_LT(after[17], 0.8 * cache.variance()[17]);
+  EXPECT_TRUE(((after.array() - cache.variance().array()) <= 1e-9).all());  // never larger
+  EXPECT_EQ(cache.varianceAfter(gp, {}), cache.variance());
+
+  EXPECT_THROW(cache.varianceAfter(gp, {200}), std::out_of_range);
+  PosteriorCache mean_only(Q, false, 10);
+  mean_only.rebuild(gp);
+  EXPECT_THROW(mean_only.varianceAfter(gp, {0}), std::logic_error);
+}

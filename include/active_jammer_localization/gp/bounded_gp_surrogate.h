@@ -52,6 +52,7 @@ public:
   const Eigen::VectorXd& mean() const override;
   const Eigen::VectorXd& variance() const override;
   /** @brief The regressor behind the posterior (merged regime: on the centre rows and the rows appended since). */
+  Eigen::VectorXd varianceAfter(const std::vector<int>& at) const override;
   const GpRegressor& model() const override;
   Eigen::Index size() const override { return static_cast<Eigen::Index>(table_.readings()); }
   const RefitPolicy& refitPolicy() const override;

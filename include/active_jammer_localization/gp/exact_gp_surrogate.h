@@ -38,6 +38,7 @@ public:
 
   const Eigen::VectorXd& mean() const override { return cache_.mean(); }
   const Eigen::VectorXd& variance() const override { return cache_.variance(); }
+  Eigen::VectorXd varianceAfter(const std::vector<int>& at) const override { return cache_.varianceAfter(gp_, at); }
   const GpRegressor& model() const override { return gp_; }
   Eigen::Index size() const override { return gp_.size(); }
   const RefitPolicy& refitPolicy() const override { return policy_; }

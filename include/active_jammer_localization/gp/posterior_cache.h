@@ -2,6 +2,8 @@
 #ifndef ACTIVE_JAMMER_LOCALIZATION_GP_POSTERIOR_CACHE_H
 #define ACTIVE_JAMMER_LOCALIZATION_GP_POSTERIOR_CACHE_H
 
+#include <vector>
+
 #include <Eigen/Dense>
 
 #include "active_jammer_localization/gp/gp_regressor.h"
@@ -48,6 +50,16 @@ public:
   const Eigen::VectorXd& mean() const { return mean_; }
   /** @brief Posterior variance over Q [dB^2] (>= 0), query order; empty when built without variance. */
   const Eigen::VectorXd& variance() const { return variance_; }
+  /**
+   * @brief Posterior variance over Q after readings at the query rows `at` whose values would be the posterior mean
+   *        (GP-BUCB's hallucinated readings: the mean does not change, the variance shrinks as a real reading there
+   *        would shrink it): var - diag(C (C_aa + s_n^2 I)^-1 C^T), C = posterior covariance of Q with the rows at.
+   *        O(|Q| n m) for m = at.size(). A query row may repeat (two hallucinated readings there).
+   * @param[in] gp the regressor of the last rebuild()/append() (kernel, noise)
+   * @param[in] at query row indices
+   * @throw std::logic_error without variance or when gp was refitted since; std::out_of_range for a bad index
+   */
+  Eigen::VectorXd varianceAfter(const GpRegressor& gp, const std::vector<int>& at) const;
   /** @brief Readings conditioned on. */
   Eigen::Index size() const { return n_; }
   long rebuilds() const { return rebuilds_; }  //!< rebuild() calls

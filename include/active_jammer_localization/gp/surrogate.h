@@ -3,6 +3,7 @@
 #define ACTIVE_JAMMER_LOCALIZATION_GP_SURROGATE_H
 
 #include <memory>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -79,6 +80,10 @@ public:
   virtual const Eigen::VectorXd& mean() const = 0;
   /** @brief Posterior variance over the query rows [dB^2]; empty without SurrogateParams::with_variance. */
   virtual const Eigen::VectorXd& variance() const = 0;
+  /** @brief Posterior variance over the query rows after hallucinated readings at the query rows `at` (their values
+   *         the posterior mean; PosteriorCache::varianceAfter()): what a team's next robot plans on, knowing where
+   *         the others will read. @throw std::logic_error without SurrogateParams::with_variance */
+  virtual Eigen::VectorXd varianceAfter(const std::vector<int>& at) const = 0;
   /** @brief The regressor with the current hyperparameters (kernel, mean function, readings, posterior samples). */
   virtual const GpRegressor& model() const = 0;
   /** @brief Readings in the model. */
