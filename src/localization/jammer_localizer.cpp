@@ -73,9 +73,7 @@ JammerLocalizer::JammerLocalizer(const world::WorldModel& world, const Localizer
     acquisition_ = acquisition::makeAcquisition(params_.acquisition, params_.kappa, params_.seed);
   surrogate_ = std::make_unique<gp::BoundedGpSurrogate>(makeRegressor(), features_,
                                                         surrogateParamsOf(params_, strategy_->needsAcquisition()));
-  agent_ = F.indexOf(start);
-  if (agent_ < 0)
-    agent_ = F.nearestIndex(start);
+  addRobot(start);
   visits_.assign(F.size(), 0);
 }
 
@@ -104,16 +102,68 @@ gp::GpRegressor JammerLocalizer::makeRegressor() const
   return gp::GpRegressor(std::move(kernel), std::move(mean));
 }
 
-world::Cell JammerLocalizer::agentCell() const
+int JammerLocalizer::addRobot(const world::Cell& start)
 {
-  return world_.feasibleSet().cell(static_cast<std::size_t>(agent_));
+  robots_.emplace_back();
+  setAgentCell(start, robots() - 1);
+  return robots() - 1;
 }
 
-void JammerLocalizer::setAgentCell(const world::Cell& cell)
+const JammerLocalizer::Robot& JammerLocalizer::robotAt(int robot) const
 {
+  if (robot < 0 || robot >= robots())
+    throw std::out_of_range("JammerLocalizer: robot " + std::to_string(robot) + " outside [0, " +
+                            std::to_string(robots()) + ")");
+  return robots_[static_cast<std::size_t>(robot)];
+}
+
+world::Cell JammerLocalizer::agentCell(int robot) const
+{
+  return world_.feasibleSet().cell(static_cast<std::size_t>(robotAt(robot).agent));
+}
+
+void JammerLocalizer::setAgentCell(const world::Cell& cell, int robot)
+{
+  robotAt(robot);
   const world::FeasibleSet& F = world_.feasibleSet();
   const int k = F.indexOf(cell);
-  agent_ = k >= 0 ? k : F.nearestIndex(cell);
+  robots_[static_cast<std::size_t>(robot)].agent = k >= 0 ? k : F.nearestIndex(cell);
+}
+
+void JammerLocalizer::commit(const world::Cell& target, const std::vector<world::Cell>& reading_cells)
+{
+  const world::FeasibleSet& F = world_.feasibleSet();
+  const int t = F.indexOf(target);
+  if (t >= 0)
+    committed_targets_.push_back(t);
+  std::vector<int> cells;
+  for (const world::Cell& c : reading_cells)
+  {
+    const int k = F.indexOf(c);
+    if (k >= 0)
+      cells.push_back(k);
+  }
+  const std::size_t m = cells.size(), cap = static_cast<std::size_t>(params_.team_hallucinations);
+  for (std::size_t i = 0; i < std::min(m, cap); ++i)  // evenly along the cells, the last one included
+    hallucinated_.push_back(m <= cap ? cells[i] : cells[((i + 1) * m) / cap - 1]);
+  team_variance_.resize(0);
+}
+
+void JammerLocalizer::clearCommitments()
+{
+  committed_targets_.clear();
+  hallucinated_.clear();
+  team_variance_.resize(0);
+}
+
+bool JammerLocalizer::isCommittedTarget(int k) const
+{
+  return std::find(committed_targets_.begin(), committed_targets_.end(), k) != committed_targets_.end();
+}
+
+const Eigen::VectorXd& JammerLocalizer::planningVariance() const
+{
+  return hallucinated_.empty() || team_variance_.size() == 0 ? posteriorVariance() : team_variance_;
 }
 
 ReadingStatus JammerLocalizer::addReading(const world::Reading& r)
@@ -200,6 +250,7 @@ bool JammerLocalizer::update()
   computeEstimates();
   times_.posterior_ms = u.posterior_ms + msSince(t0);
   ++updates_;
+  clearCommitments();  // the committed robots' readings are in the model now (or they never came)
   return true;
 }
 
@@ -263,7 +314,7 @@ void JammerLocalizer::computeEstimates()
 std::vector<int> JammerLocalizer::unmeasuredAbove(const Estimate& peak, double level) const
 {
   const Eigen::VectorXd& mean = posteriorMean();
-  const Eigen::VectorXd& variance = posteriorVariance();
+  const Eigen::VectorXd& variance = planningVariance();
   const world::FeasibleSet& F = world_.feasibleSet();
   const world::GridGeometry& g = world_.geometry();
   std::vector<int> out;
@@ -276,7 +327,7 @@ std::vector<int> JammerLocalizer::unmeasuredAbove(const Estimate& peak, double l
       if (std::hypot(di * g.resolution, dj * g.resolution) > params_.local_radius_m)
         continue;
       const int k = F.indexOf(world::Cell{peak.cell.i + di, peak.cell.j + dj});
-      if (k < 0 || k == agent_ || visits_[k] > 0)
+      if (k < 0 || k == agent() || visits_[k] > 0 || isCommittedTarget(k))
         continue;
       if (mean[k] + params_.kappa * std::sqrt(std::max(variance[k], 0.0)) > level)
         out.push_back(k);
@@ -292,7 +343,7 @@ int JammerLocalizer::localTarget(const Estimate& peak, double level) const
     return -1;
   // Only when the peak is within one iteration's budget of the agent: interleaving a far local target with far
   // global ones makes the budget-cut paths oscillate between the two and measure neither.
-  const world::Cell& a = F.cell(static_cast<std::size_t>(agent_));
+  const world::Cell& a = F.cell(static_cast<std::size_t>(agent()));
   const double budget_m = params_.budget_steps * g.resolution;
   if (std::hypot(g.centerX(a.i) - peak.x, g.centerY(a.j) - peak.y) > budget_m)
     return -1;
@@ -339,7 +390,7 @@ bool JammerLocalizer::searchFurther(AcquireResult& out)
   // Where could the list still gain a jammer? Where the UCB exceeds the floor test and the lobe test of every
   // finished estimate (PeakFinder would report nothing below them); elsewhere the field is explained.
   const Eigen::VectorXd& mean = posteriorMean();
-  const Eigen::VectorXd& variance = posteriorVariance();
+  const Eigen::VectorXd& variance = planningVariance();
   const world::FeasibleSet& F = world_.feasibleSet();
   const world::GridGeometry& g = world_.geometry();
   const double floor_level = peak_finder_.floorLevel();
@@ -363,26 +414,31 @@ bool JammerLocalizer::searchFurther(AcquireResult& out)
   return true;
 }
 
-AcquireResult JammerLocalizer::acquire()
+AcquireResult JammerLocalizer::acquire(int robot)
 {
+  robotAt(robot);
+  active_ = robot;
+  Robot& me = robots_[static_cast<std::size_t>(robot)];
   const Eigen::VectorXd& mean = posteriorMean();
-  const Eigen::VectorXd& variance = posteriorVariance();
   const world::FeasibleSet& F = world_.feasibleSet();
   AcquireResult out;
   const auto t0 = Clock::now();
   // Patience of the local step: a new best reading (from any step) re-arms it; a local step without one counts.
   const double best_y = best_reading_ >= 0 ? y_all_[best_reading_] : -std::numeric_limits<double>::infinity();
-  if (best_y > last_plan_best_y_)
-    local_failures_ = 0;
-  else if (last_plan_local_)
-    ++local_failures_;
-  last_plan_best_y_ = best_y;
+  if (best_y > me.last_plan_best_y)
+    me.local_failures = 0;
+  else if (me.last_plan_local)
+    ++me.local_failures;
+  me.last_plan_best_y = best_y;
   if (strategy_->needsAcquisition())
   {
     if (mean.size() != static_cast<Eigen::Index>(F.size()))
       throw std::invalid_argument("JammerLocalizer::acquire: no reading ingested yet (" +
                                   std::to_string(counters_.accepted) +
                                   " accepted); call update() after an accepted addReading() first");
+    if (!hallucinated_.empty() && team_variance_.size() == 0)
+      team_variance_ = surrogate_->varianceAfter(hallucinated_);
+    const Eigen::VectorXd& variance = planningVariance();
     acquisition_map_ = acquisition_->evaluate(surrogate_->model(), features_, mean, variance);
     // Keep the planner's input finite: a non-finite value becomes the least attractive one.
     double lowest = 0.0;
@@ -411,11 +467,11 @@ AcquireResult JammerLocalizer::acquire()
       // Exploitation: the highest-mean unmeasured cell of the small credible region (else its best acquisition).
       int best = -1;
       for (int k : e.region)
-        if (k != agent_ && visits_[k] == 0 && (best < 0 || mean[k] > mean[best]))
+        if (k != agent() && !isCommittedTarget(k) && visits_[k] == 0 && (best < 0 || mean[k] > mean[best]))
           best = k;
       if (best < 0)
         for (int k : e.region)
-          if (k != agent_ && (best < 0 || acquisition_map_[k] > acquisition_map_[best]))
+          if (k != agent() && !isCommittedTarget(k) && (best < 0 || acquisition_map_[k] > acquisition_map_[best]))
             best = k;
       if (best >= 0)
       {
@@ -424,7 +480,7 @@ AcquireResult JammerLocalizer::acquire()
       }
     }
     else if (params_.local_every > 0 && backed && updates_ % params_.local_every == 0 &&
-             (params_.local_patience == 0 || local_failures_ < params_.local_patience))
+             (params_.local_patience == 0 || me.local_failures < params_.local_patience))
     {
       const int local = localTarget(e.sme, best_y);
       if (local >= 0)
@@ -434,23 +490,30 @@ AcquireResult JammerLocalizer::acquire()
       }
     }
   }
-  last_plan_local_ = out.local;
+  if (!committed_targets_.empty() && acquisition_map_.size() == static_cast<Eigen::Index>(F.size()))
+  {
+    // Never the target another robot committed to: the least attractive value there.
+    const double lowest = acquisition_map_.minCoeff();
+    for (int k : committed_targets_)
+      acquisition_map_[k] = lowest;
+  }
+  me.last_plan_local = out.local;
   times_.acquisition_ms = msSince(t0);
   return out;
 }
 
-StepResult JammerLocalizer::plan()
+StepResult JammerLocalizer::plan(int robot)
 {
   const world::FeasibleSet& F = world_.feasibleSet();
-  const AcquireResult a = acquire();
+  const AcquireResult a = acquire(robot);
   planning::StrategyRequest request;
   request.target = a.target;
   const auto t0 = Clock::now();
   static const Eigen::VectorXd kEmpty;
   const planning::StrategyResult r =
-      strategy_->next(F, agent_, strategy_->needsAcquisition() ? acquisition_map_ : kEmpty, strategy_rng_, request);
+      strategy_->next(F, agent(), strategy_->needsAcquisition() ? acquisition_map_ : kEmpty, strategy_rng_, request);
   times_.plan_ms = msSince(t0);
-  agent_ = r.agent;
+  robots_[static_cast<std::size_t>(robot)].agent = r.agent;
   StepResult out;
   out.status = r.status;
   out.message = r.message;

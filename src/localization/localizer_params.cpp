@@ -100,6 +100,7 @@ void validate(const LocalizerParams& p)
               p.outlier_gate_db >= 0.0 && std::isfinite(p.outlier_dof) && p.outlier_dof > 0.0,
           "outlier_gate and outlier_gate_db must be finite and >= 0 (outlier_gate 0 = off), outlier_dof finite, > 0");
   require(p.exploit_radius_m >= 0.0 && p.region_beta >= 0.0, "exploit_radius_m, region_beta must be >= 0");
+  require(p.team_hallucinations >= 1, "team_hallucinations >= 1");
   require(p.local_every >= 0 && std::isfinite(p.local_radius_m) && p.local_radius_m >= 0.0 && p.local_patience >= 0,
           "local_every >= 0, local_radius_m finite and >= 0, local_patience >= 0");
   PeakFinder::validate(p);

@@ -424,6 +424,65 @@ TEST(JammerLocalizer, AcquireIsPlanWithoutThePath)
   EXPECT_EQ(ris.acquisitionMap().size(), 0);
 }
 
+TEST(JammerLocalizer, CoordinatedRobotsPlanAroundCommittedOnesAndNeverShareATarget)
+{
+  // Three robots at one cell with one model: alone, each plans to the same acquisition maximum; committing each plan
+  // (target + reading cells) before the next robot plans spreads them, and lowers the variance they plan on there.
+  const world::WorldModel& w = tinyWorld();
+  const world::FeasibleSet& F = w.feasibleSet();
+  const int peak = static_cast<int>(F.size()) / 3;
+  LocalizerParams p = bestProfile();
+  p.exploit = false;
+  p.local_every = 0;
+  for (bool coordinated : {false, true})
+  {
+    JammerLocalizer loc(w, p, F.cell(0));
+    EXPECT_EQ(loc.addRobot(F.cell(0)), 1);
+    EXPECT_EQ(loc.addRobot(F.cell(0)), 2);
+    EXPECT_EQ(loc.robots(), 3);
+    addBump(loc, w, peak, 30);
+    ASSERT_TRUE(loc.update());
+    const Eigen::VectorXd variance = loc.posteriorVariance();
+    std::vector<world::Cell> targets;
+    std::vector<Eigen::VectorXd> maps;
+    std::vector<world::Cell> first_waypoints;
+    for (int r = 0; r < 3; ++r)
+    {
+      const StepResult s = loc.plan(r);
+      maps.push_back(loc.acquisitionMap());
+      if (r == 0)
+        first_waypoints = s.waypoints;
+      ASSERT_EQ(s.status, planning::PlanStatus::kOk) << s.message;
+      EXPECT_EQ(loc.agentCell(r), s.path.back());
+      targets.push_back(s.target);
+      if (coordinated)
+      {
+        loc.commit(s.target, s.waypoints);
+        EXPECT_EQ(loc.committedTargets().size(), static_cast<std::size_t>(r + 1));
+      }
+    }
+    if (!coordinated)
+    {
+      EXPECT_EQ(targets[0], targets[1]);
+      EXPECT_EQ(targets[1], targets[2]);
+      continue;
+    }
+    EXPECT_NE(targets[0], targets[1]);
+    EXPECT_NE(targets[0], targets[2]);
+    EXPECT_NE(targets[1], targets[2]);
+    for (const world::Cell& c : first_waypoints)  // robot 1 plans on less uncertainty where robot 0 will read
+      EXPECT_LT(maps[1][F.indexOf(c)], maps[0][F.indexOf(c)]);
+    // The model itself is unchanged by commitments; update() forgets them.
+    EXPECT_EQ(loc.posteriorVariance(), variance);
+    loc.addReading(at(w, peak, -46.0));
+    ASSERT_TRUE(loc.update());
+    EXPECT_TRUE(loc.committedTargets().empty());
+  }
+  JammerLocalizer one(w, p, F.cell(0));
+  EXPECT_THROW(one.plan(1), std::out_of_range);
+  EXPECT_THROW(one.agentCell(-1), std::out_of_range);
+}
+
 namespace
 {
 /** @brief Every map and estimate the localizer publishes is finite (issue 15: numerical robustness). */

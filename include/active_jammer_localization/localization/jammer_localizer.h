@@ -137,19 +137,36 @@ public:
    * @throw std::invalid_argument (strategies with an acquisition) when no reading was ingested yet: update()
    *        returned false so far, e.g. every reading was rejected; plan() and step() likewise
    */
-  AcquireResult acquire();
-  /** @brief acquire(), then the strategy's path and waypoints to its target; moves the agent to the path end. */
-  StepResult plan();
-  /** @brief update() then plan(). */
+  AcquireResult acquire(int robot = 0);
+  /** @brief acquire(), then the strategy's path and waypoints to its target; moves the robot to the path end. */
+  StepResult plan(int robot = 0);
+  /** @brief update() then plan() (robot 0). */
   StepResult step();
+
+  /** @brief A further robot of a team sharing this model (robot 0 is the constructor's); snapped like the start.
+   *  @return its index for acquire(), plan(), commit(), agentCell() */
+  int addRobot(const world::Cell& start);
+  int robots() const { return static_cast<int>(robots_.size()); }
+  /**
+   * @brief Coordination of a team (docs/LOCALIZATION.md "Teams"): a robot has committed to `target` and will read at
+   *        `reading_cells`. Until the next update() that ingests readings (or clearCommitments()), acquire() of
+   *        every robot plans on the variance after hallucinated readings at up to LocalizerParams::team_hallucinations
+   *        of those cells (GP-BUCB: values = the posterior mean, so the mean is unchanged), and never targets a
+   *        committed target. Cells off F are skipped; a robot that commits nothing leaves the others unaware of it.
+   */
+  void commit(const world::Cell& target, const std::vector<world::Cell>& reading_cells);
+  void clearCommitments();
+  /** @brief F indices of the targets committed since the last update() that ingested readings. */
+  const std::vector<int>& committedTargets() const { return committed_targets_; }
 
   const Estimates& estimates() const { return estimates_; }
   const StageTimes& stageTimes() const { return times_; }
-  world::Cell agentCell() const;
+  /** @throw std::out_of_range for a robot index outside [0, robots()) (also acquire(), plan(), setAgentCell()) */
+  world::Cell agentCell(int robot = 0) const;
   /** @brief Where the robot is now (a ROS wrapper that plans elsewhere tells the core); snapped to the nearest F
    *         cell when not in F. The local exploitation step and the strategy plan from here. */
-  void setAgentCell(const world::Cell& cell);
-  int agentIndex() const { return agent_; }
+  void setAgentCell(const world::Cell& cell, int robot = 0);
+  int agentIndex(int robot = 0) const { return robotAt(robot).agent; }
   /** @brief Posterior mean over F [dBm] and variance [dB^2] (variance empty for rm/ris, which do not need it; both
    *         empty before the first update()). */
   const Eigen::VectorXd& posteriorMean() const { return surrogate_->mean(); }
@@ -160,6 +177,7 @@ public:
   /** @brief The surrogate of the field over F (refit policy and its counters included). */
   const gp::Surrogate& surrogate() const { return *surrogate_; }
   const LocalizerParams& params() const { return params_; }
+  const world::WorldModel& world() const { return world_; }
   int updates() const { return updates_; }
   int refits() const { return surrogate_->refitPolicy().refits(); }
   /** @brief Refits that failed (the previous hyperparameters stayed). */
@@ -182,6 +200,22 @@ private:
     world::Cell cell;
     bool gated = false;
   };
+
+  /** @brief One robot of the team: its cell and its local-step patience. */
+  struct Robot
+  {
+    int agent = 0;  // F index of its cell
+    // Local exploitation patience: consecutive local steps without a new best reading.
+    int local_failures = 0;
+    bool last_plan_local = false;
+    double last_plan_best_y = -std::numeric_limits<double>::infinity();
+  };
+  const Robot& robotAt(int robot) const;
+  /** @brief F index of the robot of the running acquire() / plan(). */
+  int agent() const { return robots_[active_].agent; }
+  /** @brief The variance acquire() plans on: the posterior's, or after the team's hallucinated readings. */
+  const Eigen::VectorXd& planningVariance() const;
+  bool isCommittedTarget(int k) const;
 
   /** @brief The outlier gate over the pending readings (LocalizerParams::outlier_gate). */
   void gateOutliers();
@@ -224,17 +258,17 @@ private:
   std::vector<int> visits_;  // readings per F cell
   int best_reading_ = -1;
 
-  int agent_ = 0;
+  std::vector<Robot> robots_;
+  int active_ = 0;
+  std::vector<int> committed_targets_;  // F indices
+  std::vector<int> hallucinated_;       // F indices of the hallucinated readings
+  Eigen::VectorXd team_variance_;       // variance after them (empty = none)
   Eigen::VectorXd acquisition_map_;
   Estimates estimates_;
   std::deque<world::Cell> sme_history_;
   StageTimes times_;
   ReadingCounters counters_;
   int updates_ = 0;
-  // Local exploitation patience: consecutive local steps without a new best reading.
-  int local_failures_ = 0;
-  bool last_plan_local_ = false;
-  double last_plan_best_y_ = -std::numeric_limits<double>::infinity();
 };
 
 }  // namespace localization

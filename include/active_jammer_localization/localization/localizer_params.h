@@ -107,6 +107,11 @@ struct LocalizerParams : gp::RefitParams, gp::ModelBounds, PeakParams
    *         "Searching for further jammers"). Acquisition strategies only. [false] */
   bool search_jammers = false;
 
+  // --- Teams (ours; JammerLocalizer::commit()) ---
+  /** @brief Hallucinated readings per committed robot: at most this many of its reading cells, evenly spread along
+   *         them (the last one included), shrink the variance the next robots plan on (GP-BUCB). [8] */
+  int team_hallucinations = 8;
+
   // --- Stop rule (reported, the evaluation always runs `iterations`) ---
   int stop_window = 10;             //!< SME estimate within stop_radius_m for this many updates [10]
   double stop_radius_m = 4.0;       //!< [m]
