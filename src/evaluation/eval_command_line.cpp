@@ -236,6 +236,19 @@ cli::CommandLine commandLine()
                            ->notifier(cli::inRange("--outlier-rate", 0.0, 1.0)),
        "fraction of the agent's readings replaced by outliers (+60 dB spikes / -200 dBm, half each)");
 
+  const Team team;
+  cl.group("Teams").add_options()
+      ("robots", po::value<int>()->default_value(team.robots)->value_name("N")->notifier(cli::atLeast("--robots", 1)),
+       "robots sharing the model: distinct start cells from the seed, one plan and its readings each per iteration")
+      ("coordination", po::value<std::string>()->default_value(coordinationName(team.coordination))
+                           ->value_name("coordinated|independent")
+                           ->notifier(cli::oneOf("--coordination", {"coordinated", "independent"})),
+       "coordinated: each robot plans around what the robots before it committed to (hallucinated readings, no "
+       "shared target); independent: each plans alone on the shared model")
+      ("team-hallucinations", po::value<int>()->value_name("K")->notifier(cli::atLeast("--team-hallucinations", 1)),
+       described("hallucinated readings per committed robot (its reading cells, evenly spread)",
+                 &LP::team_hallucinations).c_str());
+
   return cl;
 }
 
@@ -383,6 +396,9 @@ EvalOptions parseEvalArgs(const std::vector<std::string>& args)
   override(vm, "noise-rho", s.noise.rho);
   override(vm, "receiver-offset", s.noise.offset_sd_db);
   override(vm, "outlier-rate", s.noise.outlier_rate);
+  o.team.robots = vm["robots"].as<int>();
+  o.team.coordination = coordinationFromString(vm["coordination"].as<std::string>());
+  override(vm, "team-hallucinations", p.team_hallucinations);
   try
   {
     localization::validate(p);

@@ -155,13 +155,15 @@ void runEvaluation(const EvalOptions& options, std::ostream& log)
   if (options.sensing.mode != SensingMode::kWaypoints || options.sensing.noise.model != field::NoiseModel::kIid)
     log << ", sensing " << sensingModeName(options.sensing.mode) << ", noise "
         << field::noiseModelName(options.sensing.noise.model);
+  if (options.team.robots > 1)
+    log << ", " << options.team.robots << " robots " << coordinationName(options.team.coordination);
   if (options.shard_count > 1)
     log << ", shard " << options.shard_index << "/" << options.shard_count;
   log << "\n";
 
   std::vector<TrialRunner> runners;
   for (const auto& s : scenarios)
-    runners.emplace_back(*s, options.params, options.seed, iterations, options.sensing);
+    runners.emplace_back(*s, options.params, options.seed, iterations, options.sensing, options.team);
   std::vector<std::vector<IterationRow>> results(tasks.size());
   ProgressBar progress(log, tasks.size(), options.progress, isatty(STDERR_FILENO) != 0);
   const auto start = Clock::now();

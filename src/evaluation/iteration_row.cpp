@@ -80,6 +80,9 @@ const std::vector<IterationColumn>& iterationColumns()
       countColumn("n_estimates", &IterationRow::n_estimates),
       fixedColumn("ospa_m", &IterationRow::ospa_m, 4, false),
       countColumn("found_3m", &IterationRow::found_3m),
+      // Teams, after the multi-jammer columns (DESIGN.md).
+      countColumn("robots", &IterationRow::robots),
+      fixedColumn("path_max_m", &IterationRow::path_max_m, 4, false),
       // Extras.
       fixedColumn("theta_m", &IterationRow::theta_m, 4, false),
       {"kappa", false, [](const IterationRow& r) { return kappaText(r.kappa); },

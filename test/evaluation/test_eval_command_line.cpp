@@ -139,6 +139,18 @@ TEST(EvalCommandLine, SensingAndReceiverNoise)
   EXPECT_EQ(o.params.inducing_max, 50);
 }
 
+TEST(EvalCommandLine, Teams)
+{
+  const EvalOptions d = parseEvalArgs({"--scenario", "x", "--out", "o"});
+  EXPECT_EQ(d.team.robots, 1);
+  EXPECT_EQ(d.team.coordination, Coordination::kCoordinated);
+  const EvalOptions o = parseEvalArgs({"--scenario", "x", "--out", "o", "--robots", "3", "--coordination",
+                                       "independent", "--team-hallucinations", "2"});
+  EXPECT_EQ(o.team.robots, 3);
+  EXPECT_EQ(o.team.coordination, Coordination::kIndependent);
+  EXPECT_EQ(o.params.team_hallucinations, 2);
+}
+
 TEST(EvalCommandLine, RejectionsNameTheFlag)
 {
   struct Case
@@ -182,6 +194,9 @@ TEST(EvalCommandLine, RejectionsNameTheFlag)
       {{"--seed"}, "--seed"},
       {{"extra"}, "unexpected argument 'extra'"},
       {{"--trials", "2", "--trials", "3"}, "--trials"},
+      {{"--robots", "0"}, "--robots must be >= 1"},
+      {{"--coordination", "swarm"}, "--coordination"},
+      {{"--team-hallucinations", "0"}, "--team-hallucinations"},
       {{"--lambda-info", "5"}, "lambda"},  // the localizer's own check (lambda_len > lambda_info)
   };
   for (const Case& c : cases)

@@ -42,6 +42,8 @@ TEST(IterationRow, ColumnsWriteAndReadBack)
   r.ospa_m = 7.123456;
   r.found_3m = 2;
   r.found_ids = std::vector<int>{0, 2};
+  r.robots = 3;
+  r.path_max_m = 40.123456;
   IterationRow back;
   std::string line;
   for (const IterationColumn& c : iterationColumns())
@@ -51,11 +53,13 @@ TEST(IterationRow, ColumnsWriteAndReadBack)
     c.read(back, text, "test");
   }
   EXPECT_EQ(line.substr(0, line.find(",nan,nan,nan,nan,")),
-            "town,aucb@kappa=0.5,3,12,59,2.8284,nan,100.0000,12.346,3,2,7.1235,2,0.0000,0.5,inf,2,1");
+            "town,aucb@kappa=0.5,3,12,59,2.8284,nan,100.0000,12.346,3,2,7.1235,2,3,40.1235,0.0000,0.5,inf,2,1");
   EXPECT_EQ(line.substr(line.size() - 5), ",0+2,");  // found_ids, the last column
   EXPECT_DOUBLE_EQ(back.n_jammers, 3.0);
   EXPECT_DOUBLE_EQ(back.ospa_m, 7.1235);
   EXPECT_DOUBLE_EQ(back.found_3m, 2.0);
+  EXPECT_DOUBLE_EQ(back.robots, 3.0);
+  EXPECT_DOUBLE_EQ(back.path_max_m, 40.1235);
   ASSERT_TRUE(back.found_ids.has_value());
   EXPECT_EQ(*back.found_ids, (std::vector<int>{0, 2}));
   EXPECT_EQ(back.scenario, "town");
@@ -86,16 +90,17 @@ TEST(IterationRow, MalformedCellsAreUsageErrorsNamingWhere)
   EXPECT_THROW(columns[2].read(r, "nan", "f.csv:7 column trial"), cli::UsageError);
 }
 
-TEST(IterationRow, MultiJammerColumnsFollowTheNineAndReadBackAbsent)
+TEST(IterationRow, MultiJammerAndTeamColumnsFollowTheNineAndReadBackAbsent)
 {
   EXPECT_EQ(iterationsHeader().rfind("scenario,method,trial,iteration,n_samples,sme_m,boe_m,path_m,wall_ms,"
-                                     "n_jammers,n_estimates,ospa_m,found_3m,theta_m,",
+                                     "n_jammers,n_estimates,ospa_m,found_3m,robots,path_max_m,theta_m,",
                                      0),
             0u)
       << iterationsHeader();
   const IterationRow none;  // as read from a file without the columns
   for (const IterationColumn& c : iterationColumns())
-    if (c.name == "n_jammers" || c.name == "ospa_m" || c.name == "found_3m" || c.name == "found_ids")
+    if (c.name == "n_jammers" || c.name == "ospa_m" || c.name == "found_3m" || c.name == "found_ids" ||
+        c.name == "robots" || c.name == "path_max_m")
       EXPECT_EQ(c.write(none), "nan") << c.name;
   EXPECT_EQ(foundIdsText(std::vector<int>{}), "none");
   EXPECT_EQ(foundIdsText(std::vector<int>{1}), "1");

@@ -176,3 +176,52 @@ TEST(TrialRunner, MultiJammerColumnsOnOneJammerAndOnNone)
       EXPECT_TRUE(std::isnan(r.boe_m));
     }
 }
+
+TEST(TrialRunner, ATeamReadsForEveryRobotAndOneRobotIsTheLoneRobot)
+{
+  const localization::LocalizerParams p = localization::bestProfile();
+  const std::vector<IterationRow> lone = TrialRunner(tiny(), p, 7, 4).run(task("aucb", 1));
+  Team one;
+  one.robots = 1;
+  const std::vector<IterationRow> same = TrialRunner(tiny(), p, 7, 4, Sensing(), one).run(task("aucb", 1));
+  ASSERT_EQ(same.size(), lone.size());
+  for (std::size_t n = 0; n < lone.size(); ++n)
+  {
+    EXPECT_EQ(same[n].boe_m, lone[n].boe_m);
+    EXPECT_EQ(same[n].sme_m, lone[n].sme_m);
+    EXPECT_EQ(same[n].path_m, lone[n].path_m);
+    EXPECT_EQ(same[n].path_max_m, lone[n].path_m);  // one robot: the longest path is its path
+    EXPECT_EQ(same[n].robots, 1.0);
+  }
+
+  for (Coordination c : {Coordination::kCoordinated, Coordination::kIndependent})
+  {
+    Team three;
+    three.robots = 3;
+    three.coordination = c;
+    for (const std::string method : {"aucb", "rm", "ris"})
+    {
+      const std::vector<IterationRow> rows = TrialRunner(tiny(), p, 7, 4, Sensing(), three).run(task(method, 1));
+      ASSERT_EQ(rows.size(), 5u);
+      for (std::size_t n = 0; n < rows.size(); ++n)
+      {
+        EXPECT_EQ(rows[n].n_samples, 35 + 3 * 2 * static_cast<long>(n)) << method;  // b_n = 2 per robot
+        EXPECT_EQ(rows[n].robots, 3.0);
+        EXPECT_LE(rows[n].path_max_m, rows[n].path_m + 1e-9) << method;
+        if (n > 0 && method != "ris")
+        {
+          EXPECT_GT(rows[n].path_m, rows[n - 1].path_m) << method;
+          // three robots drive, the longest of them at least a third of the sum
+          EXPECT_GE(rows[n].path_max_m - rows[n - 1].path_max_m,
+                    (rows[n].path_m - rows[n - 1].path_m) / 3.0 - 1e-9) << method;
+        }
+      }
+    }
+  }
+  Team none;
+  none.robots = 0;
+  EXPECT_THROW(TrialRunner(tiny(), p, 7, 4, Sensing(), none), std::invalid_argument);
+  Team crowd;
+  crowd.robots = static_cast<int>(tiny().world.feasibleSet().size()) + 1;
+  EXPECT_THROW(TrialRunner(tiny(), p, 7, 4, Sensing(), crowd), std::invalid_argument);
+}

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "active_jammer_localization/evaluation/sensing.h"
+#include "active_jammer_localization/evaluation/team.h"
 #include "active_jammer_localization/localization/localizer_params.h"
 
 namespace active_jammer_localization
@@ -22,6 +23,7 @@ struct EvalOptions
   std::string profile = "best";
   localization::LocalizerParams params;  //!< the profile with every override applied
   Sensing sensing;                       //!< where the agent reads, and its receiver noise (--sensing, --noise-model)
+  Team team;                             //!< robots and their coordination (--robots, --coordination)
   std::vector<double> kappa_sweep;       //!< non-empty: one run per kappa, iterations cut at at_iteration
   int at_iteration = 30;
   std::uint64_t seed = 1;

@@ -31,6 +31,11 @@ struct IterationRow
   /** @brief OSPA (order 1, cutoff 20 m) between the true jammers and the estimates' BOE positions [m] */
   double ospa_m = std::numeric_limits<double>::quiet_NaN();
   double found_3m = std::numeric_limits<double>::quiet_NaN();  //!< true jammers paired with an estimate within 3 m
+  // Teams (DESIGN.md): NaN only when read from an older file.
+  double robots = std::numeric_limits<double>::quiet_NaN();  //!< robots of the trial (path_m sums their paths)
+  /** @brief Cumulative over the iterations of the longest single path of each iteration [m]: the robots drive at
+   *         once, so this is the elapsed-time proxy (= path_m for one robot). */
+  double path_max_m = std::numeric_limits<double>::quiet_NaN();
   double theta_m = std::numeric_limits<double>::quiet_NaN();   //!< physics-mean estimate error [m]
   double kappa = std::numeric_limits<double>::quiet_NaN();     //!< UCB kappa of the trial
   double region_m = std::numeric_limits<double>::quiet_NaN();  //!< credible-region radius [m]
