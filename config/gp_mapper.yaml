@@ -132,3 +132,13 @@ kappa: 2.0
 max_jammers: 4
 # Keep searching for further jammers once the first estimate is measured out (docs/LOCALIZATION.md). Default false.
 search_jammers: false
+# A team sharing this model: robot names (YAML list, or one comma-separated string); each robot's pose is
+# <name>/<robot_frame>, its acquisition map and target go to <name>/acquisition_raw for its own aucb_planner
+# (docs/ROS.md "Teams"); absent = one robot at robot_frame.
+# robots: robot_0,robot_1,robot_2
+# Teams: coordinated (each robot plans around the targets of the robots before it: hallucinated readings, never the
+# same target) or independent (every robot plans alone on the model). Range: one of: coordinated, independent. Default
+# coordinated.
+coordination: coordinated
+# Teams: hallucinated readings per committed robot (gp_mapper commits the target only). Range: >= 1. Default 8.
+team_hallucinations: 8

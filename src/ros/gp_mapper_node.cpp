@@ -87,6 +87,7 @@ private:
 struct GpMapperNode::Outputs
 {
   FloatGridPtr raw;  // null when the acquisition map is not over F
+  std::vector<FloatGridPtr> robot_raw;  // team: each robot's map and target (robots_ order)
   std::optional<std::pair<nav_msgs::OccupancyGrid, GridScale>> acquisition, mean, stddev;
   std::optional<geometry_msgs::PointStamped> sme, boe, theta;
   JammerEstimate estimates;
@@ -127,6 +128,21 @@ bool GpMapperNode::loadParams()
     scenario_ = r.get<std::string>("scenario");
     frame_id_ = r.getOptional<std::string>("frame_id").value_or("");
     robot_frame_ = r.get<std::string>("robot_frame");
+    robots_.clear();
+    if (const std::optional<std::string> names = r.getOptional<std::string>("robots"))
+    {
+      std::stringstream ss(*names);
+      std::string name;
+      while (std::getline(ss, name, ','))
+      {
+        name.erase(0, name.find_first_not_of(" \t"));
+        name.erase(name.find_last_not_of(" \t") + 1);
+        if (name.empty() || std::find(robots_.begin(), robots_.end(), name) != robots_.end())
+          throw std::invalid_argument(r.fullName("robots") + ": empty or repeated robot name in '" + *names + "'");
+        robots_.push_back(name);
+      }
+    }
+    coordinated_ = r.get<std::string>("coordination") == "coordinated";
     tf_timeout_s_ = r.get<double>("tf_timeout");
     min_batch_ = r.get<int>("min_batch");
     min_readings_ = r.get<int>("min_readings");
@@ -197,6 +213,24 @@ bool GpMapperNode::initialize()
   jammers_pub_ = pnh_.advertise<geometry_msgs::PoseArray>("jammers", 1, latch);
   markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, latch);
   status_pub_ = pnh_.advertise<MapperStatus>("status", 10, latch);
+  goals_.assign(robots_.size(), std::nullopt);
+  for (std::size_t k = 0; k < robots_.size(); ++k)
+  {
+    // Each robot's own map and target for its aucb_planner, and the target that planner plans to (its goal).
+    robot_raw_pubs_.push_back(nh_.advertise<FloatGrid>(robots_[k] + "/acquisition_raw", 1, latch));
+    robot_goal_subs_.push_back(nh_.subscribe<geometry_msgs::PointStamped>(
+        robots_[k] + "/target", 1, [this, k](const geometry_msgs::PointStamped::ConstPtr& msg) {
+          if (!msg->header.frame_id.empty() && msg->header.frame_id != frame_id_)
+          {
+            ROS_WARN_STREAM_THROTTLE(10.0, pnh_.getNamespace() << ": " << robots_[k] << "/target in frame "
+                                                               << msg->header.frame_id << ", not " << frame_id_
+                                                               << ": ignored");
+            return;
+          }
+          std::lock_guard<std::mutex> lock(queue_mutex_);
+          goals_[k] = world_.geometry().cellAt(msg->point.x, msg->point.y);
+        }));
+  }
 
   std::shared_ptr<Outputs> resumed;
   try
@@ -271,6 +305,9 @@ void GpMapperNode::resetModel()
   const world::Cell centre{g.nx / 2, g.ny / 2};
   const world::Cell start = F.cell(static_cast<std::size_t>(std::max(0, F.nearestIndex(centre))));
   localizer_ = std::make_unique<localization::JammerLocalizer>(world_, params_, start);
+  for (std::size_t k = 1; k < robots_.size(); ++k)
+    localizer_->addRobot(start);
+  team_.clear();
   readings_.clear();
   best_rss_ = -std::numeric_limits<double>::infinity();
   last_acquire_ = localization::AcquireResult();
@@ -447,19 +484,51 @@ bool GpMapperNode::ingest()
     return false;
   // acquire() computes the acquisition map over F and, with the exploitation steps, the target; aucb_planner plans
   // the path from the tf2 pose. The local step needs to know where the robot is.
+  if (!robots_.empty())
+    acquireForTeam();
+  else
+  {
+    if (const std::optional<world::Cell> c = robotCell(robot_frame_))
+      localizer_->setAgentCell(*c);
+    last_acquire_ = localizer_->acquire();
+  }
+  in_model_since_update_ = 0;
+  return true;
+}
+
+std::optional<world::Cell> GpMapperNode::robotCell(const std::string& robot_frame) const
+{
   try
   {
-    const geometry_msgs::TransformStamped t = tf_->lookupTransform(frame_id_, robot_frame_, ros::Time(0));
-    localizer_->setAgentCell(world_.geometry().cellAt(t.transform.translation.x, t.transform.translation.y));
+    const geometry_msgs::TransformStamped t = tf_->lookupTransform(frame_id_, robot_frame, ros::Time(0));
+    return world_.geometry().cellAt(t.transform.translation.x, t.transform.translation.y);
   }
   catch (const tf2::TransformException& e)
   {
-    ROS_DEBUG_STREAM_THROTTLE(5.0, pnh_.getNamespace() << ": no robot pose " << frame_id_ << " -> " << robot_frame_
+    ROS_DEBUG_STREAM_THROTTLE(5.0, pnh_.getNamespace() << ": no robot pose " << frame_id_ << " -> " << robot_frame
                                                        << " (" << e.what() << "); the model keeps its last agent cell");
   }
-  last_acquire_ = localizer_->acquire();
-  in_model_since_update_ = 0;
-  return true;
+  return std::nullopt;
+}
+
+void GpMapperNode::acquireForTeam()
+{
+  for (std::size_t k = 0; k < robots_.size(); ++k)
+    if (const std::optional<world::Cell> c = robotCell(robots_[k] + "/" + robot_frame_))
+      localizer_->setAgentCell(*c, static_cast<int>(k));
+  // Where each robot may be driving: the target its planner reported, and the one it was given last time (its
+  // planner may be planning to it right now).
+  std::vector<std::vector<world::Cell>> goals(robots_.size());
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    for (std::size_t k = 0; k < robots_.size(); ++k)
+      if (goals_[k])
+        goals[k].push_back(*goals_[k]);
+  }
+  for (std::size_t k = 0; k < team_.size() && k < goals.size(); ++k)
+    goals[k].push_back(team_[k].target);
+  team_ = localization::acquireTeam(*localizer_, goals, coordinated_);
+  last_acquire_ = team_.front().acquire;
 }
 
 bool GpMapperNode::timedIngest()
@@ -514,8 +583,19 @@ std::shared_ptr<GpMapperNode::Outputs> GpMapperNode::buildOutputs() const
   const localization::JammerLocalizer& L = *localizer_;
   const Eigen::VectorXd& mean = L.posteriorMean();
   const Eigen::VectorXd& variance = L.posteriorVariance();
-  const Eigen::VectorXd& acq = L.acquisitionMap();
+  // A team shows robot 0's map (the localizer's is the last robot's); each robot gets its own below.
+  const Eigen::VectorXd& acq = team_.empty() ? L.acquisitionMap() : team_.front().acquisition;
   const std::size_t nF = world_.feasibleSet().size();
+  for (const localization::TeamTarget& t : team_)
+  {
+    FloatGridPtr grid =
+        boost::make_shared<FloatGrid>(toFloatGrid(world_, t.acquisition, params_.acquisition, "dBm", frame_id_, stamp));
+    grid->readings = static_cast<std::uint32_t>(L.readings());
+    grid->update = static_cast<std::uint32_t>(L.updates());
+    grid->has_target = true;  // the coordinated target (or the robot's own maximum): the planner plans to it
+    grid->target = cellCenter(world_.geometry(), t.target);
+    out->robot_raw.push_back(grid);
+  }
 
   if (static_cast<std::size_t>(acq.size()) == nF)
   {
@@ -573,6 +653,8 @@ void GpMapperNode::publishOutputs(const Outputs& out)
       acquisition_callback_(out.raw);
     acquisition_raw_pub_.publish(FloatGridConstPtr(out.raw));  // intra-process subscribers get the pointer
   }
+  for (std::size_t k = 0; k < out.robot_raw.size() && k < robot_raw_pubs_.size(); ++k)
+    robot_raw_pubs_[k].publish(FloatGridConstPtr(out.robot_raw[k]));
   if (out.acquisition)
   {
     acquisition_pub_.publish(out.acquisition->first);

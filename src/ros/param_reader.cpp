@@ -65,7 +65,7 @@ bool isInfText(std::string s)
       want = spec.allow_inf ? "a number or .inf (YAML) / \"inf\"" : "a number";
       break;
     case ParamType::kString:
-      want = "a non-empty string";
+      want = spec.list ? "a list of names or a non-empty comma-separated string" : "a non-empty string";
       break;
   }
   const std::string range = spec.rangeText();
@@ -108,6 +108,22 @@ ParamValue convertParamValue(const ParamSpec& spec, const XmlRpc::XmlRpcValue& v
       break;
     }
     case ParamType::kString:
+      if (spec.list && t == V::TypeArray)
+      {
+        std::string joined;
+        for (int i = 0; i < value.size(); ++i)
+        {
+          const V item = value[i];
+          if (item.getType() != V::TypeString || static_cast<std::string>(V(item)).empty() ||
+              static_cast<std::string>(V(item)).find(',') != std::string::npos)
+            fail(name, spec, "a list with the element " + text(item) + " (names must be non-empty, without commas)");
+          joined += (i ? "," : "") + static_cast<std::string>(V(item));
+        }
+        if (joined.empty())
+          fail(name, spec, "an empty list (leave the key out for one robot)");
+        out = joined;
+        break;
+      }
       if (t != V::TypeString || static_cast<std::string>(V(value)).empty())
         fail(name, spec, t == V::TypeString ? "an empty string (leave the key out for its default)" : text(value));
       out = static_cast<std::string>(V(value));

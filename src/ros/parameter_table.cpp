@@ -58,6 +58,11 @@ public:
     s_.allow_inf = true;
     return *this;
   }
+  Spec& list()
+  {
+    s_.list = true;
+    return *this;
+  }
   Spec& oneOf(std::vector<std::string> c)
   {
     s_.choices = std::move(c);
@@ -260,6 +265,20 @@ std::vector<ParamSpec> buildTable()
       Spec("search_jammers", kGpMapper, kBool,
            "Keep searching for further jammers once the first estimate is measured out (docs/LOCALIZATION.md)")
           .def(false),
+      Spec("robots", kGpMapper, kString,
+           "A team sharing this model: robot names (YAML list, or one comma-separated string); each robot's pose is "
+           "<name>/<robot_frame>, its acquisition map and target go to <name>/acquisition_raw for its own "
+           "aucb_planner (docs/ROS.md \"Teams\"); absent = one robot at robot_frame")
+          .list(),
+      Spec("coordination", kGpMapper, kString,
+           "Teams: coordinated (each robot plans around the targets of the robots before it: hallucinated readings, "
+           "never the same target) or independent (every robot plans alone on the model)")
+          .def(std::string("coordinated"))
+          .oneOf({"coordinated", "independent"}),
+      Spec("team_hallucinations", kGpMapper, kInt,
+           "Teams: hallucinated readings per committed robot (gp_mapper commits the target only)")
+          .def(8)
+          .atLeast(1),
 
       // --- aucb_planner ---
       Spec("strategy", kAucbPlanner, kString,

@@ -86,3 +86,25 @@ TEST(ParamReader, TypesRangesAndChoicesAreChecked)
   EXPECT_FALSE(errorOf(spec("noise_variance", ajl::kGpMapper), XmlRpcValue(0.0)).empty());
   EXPECT_TRUE(errorOf(spec("noise_variance", ajl::kFieldSimulator), XmlRpcValue(0.0)).empty());
 }
+
+TEST(ParamReader, ARobotListIsAYamlListOrACommaSeparatedString)
+{
+  const ajl::ParamSpec& robots = spec("robots", ajl::kGpMapper);
+  XmlRpcValue list;
+  list[0] = "robot_0";
+  list[1] = "robot_1";
+  EXPECT_EQ(std::get<std::string>(ajl::convertParamValue(robots, list, "r")), "robot_0,robot_1");
+  EXPECT_EQ(std::get<std::string>(ajl::convertParamValue(robots, XmlRpcValue("a,b"), "r")), "a,b");
+  XmlRpcValue bad;
+  bad[0] = "robot_0";
+  bad[1] = 3;
+  EXPECT_NE(errorOf(robots, bad).find("a list of names"), std::string::npos) << errorOf(robots, bad);
+  XmlRpcValue comma;
+  comma[0] = "a,b";
+  EXPECT_NE(errorOf(robots, comma).find("without commas"), std::string::npos);
+  XmlRpcValue empty;
+  empty.setSize(0);
+  EXPECT_NE(errorOf(robots, empty).find("empty list"), std::string::npos) << errorOf(robots, empty);
+  // Other string keys stay scalars.
+  EXPECT_FALSE(errorOf(spec("planner", ajl::kAucbPlanner), list).empty());
+}

@@ -20,11 +20,13 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "active_jammer_localization/localization/jammer_localizer.h"
+#include "active_jammer_localization/localization/team_acquisition.h"
 #include "active_jammer_localization/ros/duplicate_reading_filter.h"
 #include "active_jammer_localization/ros/localizer_conversions.h"
 #include "active_jammer_localization/ros/reading_log.h"
@@ -103,6 +105,10 @@ private:
   /** @brief update() + acquire() of the localizer; returns false when nothing was pending. Requires model_mutex_.
    *  @throw what the localizer throws */
   bool ingest();
+  /** @brief Team: every robot's pose (tf2), map and target (localization::acquireTeam()). Requires model_mutex_. */
+  void acquireForTeam();
+  /** @brief The pose of robot_frame in the map frame as a cell; nullopt (logged at debug level) without one. */
+  std::optional<world::Cell> robotCell(const std::string& robot_frame) const;
   /** @brief ingest() with timing and counters; never throws (a failure is logged and counted). Requires
    *         model_mutex_. @return whether the model changed */
   bool timedIngest();
@@ -142,6 +148,8 @@ private:
   std::string scenario_;
   std::string frame_id_;
   std::string robot_frame_;             // robot pose for the local exploitation step (tf2, optional)
+  std::vector<std::string> robots_;     // team: robot names (pose <name>/<robot_frame_>); empty = one robot
+  bool coordinated_ = true;             // team coordination
   double tf_timeout_s_ = 0.0;
   int min_batch_ = 0;
   int min_readings_ = 0;
@@ -175,6 +183,7 @@ private:
   ros::Time newest_stamp_;                // newest reading stamp in the model
   double best_rss_ = -std::numeric_limits<double>::infinity();
   localization::AcquireResult last_acquire_;
+  std::vector<localization::TeamTarget> team_;  // team: each robot's map and target of the last update
   long in_model_since_update_ = 0;        // readings added to the model since the last successful update
 
   mutable std::mutex queue_mutex_;
@@ -191,6 +200,7 @@ private:
   bool last_update_threw_ = false;
   std::string last_error_;
   bool stop_ = false;
+  std::vector<std::optional<world::Cell>> goals_;  // team: the target each robot's planner last reported
   std::shared_ptr<Outputs> unpublished_;  // the newest outputs no ROS thread published yet
   bool publish_posted_ = false;           // a publishing callback is on the callback queue
 
@@ -203,6 +213,8 @@ private:
   ros::Publisher mean_scale_pub_, stddev_scale_pub_, acquisition_scale_pub_;
   ros::Publisher acquisition_raw_pub_, estimate_pub_, estimate_boe_pub_, estimate_theta_pub_, estimates_pub_, jammers_pub_;
   ros::Publisher markers_pub_, status_pub_;
+  std::vector<ros::Publisher> robot_raw_pubs_;   // team: <robot>/acquisition_raw
+  std::vector<ros::Subscriber> robot_goal_subs_; // team: <robot>/target
   ros::ServiceServer reset_srv_, save_srv_, load_srv_;
   ros::Timer status_timer_;
 };

@@ -61,6 +61,8 @@ struct ParamSpec
   double max = std::numeric_limits<double>::infinity();
   bool min_open = false;
   bool allow_inf = false;                   //!< a double may be .inf (e.g. an unlimited budget)
+  /** @brief A string that may also be a YAML list of strings; read as the names joined with ",". */
+  bool list = false;
   std::vector<std::string> choices;         //!< allowed values (strings, or ints written as text); empty = any
   std::string unit;                         //!< e.g. "m", "s", "dB^2"; empty for dimensionless
   std::string doc;                          //!< meaning; for an optional key what absence means
