@@ -588,8 +588,8 @@ std::shared_ptr<GpMapperNode::Outputs> GpMapperNode::buildOutputs() const
   const std::size_t nF = world_.feasibleSet().size();
   for (const localization::TeamTarget& t : team_)
   {
-    FloatGridPtr grid =
-        boost::make_shared<FloatGrid>(toFloatGrid(world_, t.acquisition, params_.acquisition, "dBm", frame_id_, stamp));
+    FloatGridPtr grid = boost::make_shared<FloatGrid>(toFloatGrid(world_, t.acquisition, params_.acquisition, "dBm",
+                                                                  frame_id_, stamp, GridEncoding::kFeasibleFloat));
     grid->readings = static_cast<std::uint32_t>(L.readings());
     grid->update = static_cast<std::uint32_t>(L.updates());
     grid->has_target = true;  // the coordinated target (or the robot's own maximum): the planner plans to it

@@ -107,7 +107,8 @@ nav_msgs::MapMetaData toMapMetaData(const world::WorldModel& world, const ros::T
 }
 
 FloatGrid toFloatGrid(const world::WorldModel& world, const Eigen::VectorXd& values, const std::string& layer,
-                      const std::string& unit, const std::string& frame_id, const ros::Time& stamp)
+                      const std::string& unit, const std::string& frame_id, const ros::Time& stamp,
+                      GridEncoding encoding)
 {
   checkSize(world, values, "toFloatGrid");
   const world::GridGeometry& g = world.geometry();
@@ -118,6 +119,13 @@ FloatGrid toFloatGrid(const world::WorldModel& world, const Eigen::VectorXd& val
   msg.info = toMapMetaData(world, stamp);
   msg.layer = layer;
   msg.unit = unit;
+  if (encoding == GridEncoding::kFeasibleFloat)
+  {
+    msg.feasible32.resize(F.size());
+    for (std::size_t k = 0; k < F.size(); ++k)
+      msg.feasible32[k] = static_cast<float>(values[static_cast<Eigen::Index>(k)]);
+    return msg;
+  }
   msg.data.assign(g.cellCount(), kNaN);
   for (std::size_t k = 0; k < F.size(); ++k)
     msg.data[g.linear(F.cell(k))] = values[static_cast<Eigen::Index>(k)];
@@ -127,8 +135,16 @@ FloatGrid toFloatGrid(const world::WorldModel& world, const Eigen::VectorXd& val
 bool fromFloatGrid(const world::WorldModel& world, const FloatGrid& grid, Eigen::VectorXd& values, std::string& error)
 {
   const world::GridGeometry& g = world.geometry();
+  const world::FeasibleSet& F = world.feasibleSet();
+  const bool compact = grid.data.empty() && !grid.feasible32.empty();
+  if (compact && grid.feasible32.size() != F.size())
+  {
+    error = "feasible32 has " + std::to_string(grid.feasible32.size()) + " values, the scenario's F has " +
+            std::to_string(F.size()) + " cells (another scenario or obstacle_min_height?)";
+    return false;
+  }
   if (static_cast<int>(grid.info.width) != g.nx || static_cast<int>(grid.info.height) != g.ny ||
-      grid.data.size() != g.cellCount())
+      (!compact && grid.data.size() != g.cellCount()))
   {
     error = "grid is " + std::to_string(grid.info.width) + " x " + std::to_string(grid.info.height) + " with " +
             std::to_string(grid.data.size()) + " values, the scenario grid is " + std::to_string(g.nx) + " x " +
@@ -144,11 +160,10 @@ bool fromFloatGrid(const world::WorldModel& world, const FloatGrid& grid, Eigen:
             ") differ from the scenario's";
     return false;
   }
-  const world::FeasibleSet& F = world.feasibleSet();
   Eigen::VectorXd out(static_cast<Eigen::Index>(F.size()));
   for (std::size_t k = 0; k < F.size(); ++k)
   {
-    const double v = grid.data[g.linear(F.cell(k))];
+    const double v = compact ? grid.feasible32[k] : grid.data[g.linear(F.cell(k))];
     if (!std::isfinite(v))
     {
       error = "non-finite value at feasible cell (" + std::to_string(F.cell(k).i) + ", " +

@@ -69,7 +69,8 @@ TEST(Team, ThreeRobotsNeverShareATargetAndConvergeOnTheJammer)
     subs.push_back(nh.subscribe<ajl::FloatGrid>(robot + "/acquisition_raw", 10,
                                                 [&, k](const ajl::FloatGrid::ConstPtr& m) {
                                                   EXPECT_TRUE(m->has_target);
-                                                  EXPECT_EQ(m->data.size(), g.cellCount());
+                                                  EXPECT_TRUE(m->data.empty());  // compact: float32 over F
+                                                  EXPECT_EQ(m->feasible32.size(), world.feasibleSet().size());
                                                   ++maps[k];
                                                 }));
   }

@@ -39,16 +39,25 @@ void loadLocalizerParams(const ParamReader& reader, localization::LocalizerParam
 /** @brief Grid metadata of the world (width nx, height ny, resolution, origin = lower-left corner at height z). */
 nav_msgs::MapMetaData toMapMetaData(const world::WorldModel& world, const ros::Time& stamp, double z = 0.0);
 
+/** @brief How toFloatGrid() carries the values. */
+enum class GridEncoding
+{
+  kFullGrid,       //!< `data`: float64 per grid cell, NaN outside F (the planner link of one robot, rviz tools)
+  kFeasibleFloat,  //!< `feasible32`: float32 per F cell (a team robot's map: about 1/5 of the bytes on a city map)
+};
+
 /**
- * @brief An F-indexed vector as a full-grid FloatGrid (NaN outside F).
+ * @brief An F-indexed vector as a FloatGrid (geometry of the world's grid).
  * @throw std::invalid_argument when values.size() != |F|
  */
 FloatGrid toFloatGrid(const world::WorldModel& world, const Eigen::VectorXd& values, const std::string& layer,
-                      const std::string& unit, const std::string& frame_id, const ros::Time& stamp);
+                      const std::string& unit, const std::string& frame_id, const ros::Time& stamp,
+                      GridEncoding encoding = GridEncoding::kFullGrid);
 
 /**
- * @brief The F-indexed values of a FloatGrid whose geometry matches the world's.
- * @param[out] error why not (size, resolution or origin mismatch, non-finite value on an F cell)
+ * @brief The F-indexed values of a FloatGrid whose geometry matches the world's (either encoding).
+ * @param[out] error why not (size, resolution or origin mismatch, a feasible32 size other than |F|, non-finite
+ *             value on an F cell)
  * @return false (values untouched) on a mismatch
  */
 bool fromFloatGrid(const world::WorldModel& world, const FloatGrid& grid, Eigen::VectorXd& values,
