@@ -5,6 +5,7 @@
 #define ACTIVE_JAMMER_LOCALIZATION_TEST_ROS_ROS_TEST_SUPPORT_H
 
 #include <active_jammer_localization/NextWaypoints.h>
+#include <active_jammer_localization/RssReading.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Path.h>
@@ -13,12 +14,43 @@
 #include <cstdint>
 #include <functional>
 #include <mutex>
+#include <random>
 #include <string>
 
+#include "active_jammer_localization/field/measurement_simulator.h"
 #include "active_jammer_localization/ros/localizer_conversions.h"
+#include "active_jammer_localization/world/world_model.h"
 
 namespace ajl_ros_test
 {
+/** @brief The closed loops' D0: `count` simulated readings (map frame) at F cells drawn with `seed`, once `pub` has a
+ *         subscriber (at most 30 s). @return false when nobody subscribed */
+inline bool publishD0(ros::Publisher& pub, const active_jammer_localization::world::WorldModel& world,
+                      active_jammer_localization::field::MeasurementSimulator& sim, int count = 35, unsigned seed = 5)
+{
+  const ros::WallTime t0 = ros::WallTime::now();
+  while (ros::ok() && pub.getNumSubscribers() == 0 && (ros::WallTime::now() - t0).toSec() < 30.0)
+    ros::WallDuration(0.05).sleep();
+  if (pub.getNumSubscribers() == 0)
+    return false;
+  std::mt19937 rng(seed);
+  const auto& F = world.feasibleSet();
+  std::uniform_int_distribution<int> pick(0, static_cast<int>(F.size()) - 1);
+  for (int k = 0; k < count; ++k)
+  {
+    const auto r = sim.readCell(F.cell(static_cast<std::size_t>(pick(rng))));
+    active_jammer_localization::RssReading m;
+    m.header.frame_id = "map";
+    m.header.stamp = ros::Time::now();
+    m.position.x = r.x;
+    m.position.y = r.y;
+    m.rss_dbm = r.rss_dbm;
+    m.variance = r.variance;
+    pub.publish(m);
+  }
+  return true;
+}
+
 /** @brief Poll done() every 20 ms until it holds or timeout_s [s] of wall time passed. @return done() */
 inline bool waitUntil(const std::function<bool()>& done, double timeout_s)
 {

@@ -17,6 +17,7 @@
 #include "active_jammer_localization/field/ground_truth.h"
 #include "active_jammer_localization/field/measurement_simulator.h"
 #include "active_jammer_localization/world/world_model.h"
+#include "ros_test_support.h"
 
 namespace ajl = active_jammer_localization;
 
@@ -52,27 +53,7 @@ TEST(ClosedLoop, EstimateConvergesToTheJammerAndGridsHaveTheScenarioShape)
   tf2_ros::Buffer tf;
   tf2_ros::TransformListener listener(tf);
 
-  const ros::WallTime t0 = ros::WallTime::now();
-  while (ros::ok() && pub.getNumSubscribers() == 0 && (ros::WallTime::now() - t0).toSec() < 30.0)
-    ros::WallDuration(0.05).sleep();
-  ASSERT_GT(pub.getNumSubscribers(), 0u) << "gp_mapper does not subscribe rss";
-
-  // D0: 35 crowdsourced readings at random cells of F (the paper's b0), seeded.
-  std::mt19937 rng(5);
-  const auto& F = world.feasibleSet();
-  std::uniform_int_distribution<int> pick(0, static_cast<int>(F.size()) - 1);
-  for (int k = 0; k < 35; ++k)
-  {
-    const auto r = sim.readCell(F.cell(static_cast<std::size_t>(pick(rng))));
-    ajl::RssReading m;
-    m.header.frame_id = "map";
-    m.header.stamp = ros::Time::now();
-    m.position.x = r.x;
-    m.position.y = r.y;
-    m.rss_dbm = r.rss_dbm;
-    m.variance = r.variance;
-    pub.publish(m);
-  }
+  ASSERT_TRUE(ajl_ros_test::publishD0(pub, world, sim)) << "gp_mapper does not subscribe rss";  // D0: 35 readings
 
   double error = std::numeric_limits<double>::infinity();
   double start_x = std::nan(""), start_y = std::nan(""), moved = 0.0;

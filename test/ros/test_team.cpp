@@ -21,6 +21,7 @@
 #include "active_jammer_localization/field/ground_truth.h"
 #include "active_jammer_localization/field/measurement_simulator.h"
 #include "active_jammer_localization/world/world_model.h"
+#include "ros_test_support.h"
 
 namespace ajl = active_jammer_localization;
 
@@ -81,25 +82,7 @@ TEST(Team, ThreeRobotsNeverShareATargetAndConvergeOnTheJammer)
   tf2_ros::Buffer tf;
   tf2_ros::TransformListener listener(tf);
 
-  const ros::WallTime t0 = ros::WallTime::now();
-  while (ros::ok() && pub.getNumSubscribers() == 0 && (ros::WallTime::now() - t0).toSec() < 30.0)
-    ros::WallDuration(0.05).sleep();
-  ASSERT_GT(pub.getNumSubscribers(), 0u) << "gp_mapper does not subscribe rss";
-  std::mt19937 rng(5);
-  const auto& F = world.feasibleSet();
-  std::uniform_int_distribution<int> pick(0, static_cast<int>(F.size()) - 1);
-  for (int k = 0; k < 35; ++k)  // D0
-  {
-    const auto r = sim.readCell(F.cell(static_cast<std::size_t>(pick(rng))));
-    ajl::RssReading m;
-    m.header.frame_id = "map";
-    m.header.stamp = ros::Time::now();
-    m.position.x = r.x;
-    m.position.y = r.y;
-    m.rss_dbm = r.rss_dbm;
-    m.variance = r.variance;
-    pub.publish(m);
-  }
+  ASSERT_TRUE(ajl_ros_test::publishD0(pub, world, sim)) << "gp_mapper does not subscribe rss";  // D0: 35 readings
 
   std::array<double, kRobots> start_x, start_y, moved{}, nearest;
   start_x.fill(std::nan(""));
