@@ -218,6 +218,16 @@ TEST(TrialRunner, ATeamReadsForEveryRobotAndOneRobotIsTheLoneRobot)
       }
     }
   }
+  // Path sensing: every robot reads along its own path.
+  Team two;
+  two.robots = 2;
+  Sensing per_cell;
+  per_cell.mode = SensingMode::kPath;
+  const std::vector<IterationRow> lone_path = TrialRunner(tiny(), p, 7, 3, per_cell).run(task("aucb", 1));
+  const std::vector<IterationRow> team_path = TrialRunner(tiny(), p, 7, 3, per_cell, two).run(task("aucb", 1));
+  EXPECT_GT(team_path.back().n_samples, lone_path.back().n_samples);
+  EXPECT_GT(team_path.back().path_m, team_path.back().path_max_m);
+
   Team none;
   none.robots = 0;
   EXPECT_THROW(TrialRunner(tiny(), p, 7, 4, Sensing(), none), std::invalid_argument);
