@@ -6,8 +6,9 @@ usage: team_table.py METHOD REF_LABEL=DIR LABEL=DIR [LABEL=DIR ...] [--level M] 
 
 Per scenario and run (paired trials: those present in every run): the first iteration at which the median BOE
 over trials is at most --level metres (2 m) and its ratio to the reference's (the goal of a team of 3: <= 0.45), the
-readings and the median longest-robot distance (path_max_m, the elapsed-time proxy) by then, and the median BOE
-at equal numbers of readings (--readings, default 95,155,215,275: the first iteration with at least that many
+readings and the median longest-robot distance (path_max_m, the elapsed-time proxy) by then, the mean over trials
+of each trial's own first iteration with BOE <= --level (iterations + 1 when never; less noisy than the median
+curve's), and the median BOE at equal numbers of readings (--readings, default 95,155,215,275: the first iteration with at least that many
 n_samples). Markdown on stdout.
 """
 import argparse
@@ -59,8 +60,8 @@ def main(argv):
         trials = sorted(trials)
         print(f"\n**{scenario}** ({method}, {len(trials)} paired trials)\n")
         print(f"| run | robots | iteration median BOE <= {a.level:g} m | ratio to {runs[0][0]} | readings then | "
-              "longest path then [m] | " + " | ".join(f"BOE @{n} readings" for n in readings) + " |")
-        print("|---|---|---|---|---|---|" + "---|" * len(readings))
+              "longest path then [m] | mean first iteration per trial | " + " | ".join(f"BOE @{n} readings" for n in readings) + " |")
+        print("|---|---|---|---|---|---|---|" + "---|" * len(readings))
         ref_first = None
         for k, (label, all_rows, robots) in enumerate(runs):
             rows = all_rows[scenario]
@@ -72,12 +73,17 @@ def main(argv):
             then = (f"{median_at(rows, trials, first, 'n_samples'):.0f} | "
                     f"{median_at(rows, trials, first, 'path_max_m' if 'path_max_m' in rows[(trials[0], 0)] else 'path_m'):.0f}"
                     if first is not None else "– | –")
+            per_trial = []
+            for t in trials:
+                hit = next((it for it in iterations if float(rows[(t, it)]["boe_m"]) <= a.level), iterations[-1] + 1)
+                per_trial.append(hit)
+            mean_first = sum(per_trial) / len(per_trial)
             at = []
             for n in readings:
                 it = next((i for i in iterations if float(rows[(trials[0], i)]["n_samples"]) >= n), None)
                 at.append(f"{median_at(rows, trials, it, 'boe_m'):.1f}" if it is not None else "–")
             print(f"| {label} | {robots} | {first if first is not None else '> ' + str(iterations[-1])} | {ratio} | "
-                  f"{then} | " + " | ".join(at) + " |")
+                  f"{then} | {mean_first:.1f} | " + " | ".join(at) + " |")
     return 0
 
 
