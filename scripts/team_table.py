@@ -9,7 +9,8 @@ over trials is at most --level metres (2 m) and its ratio to the reference's (th
 readings and the median longest-robot distance (path_max_m, the elapsed-time proxy) by then, the mean over trials
 of each trial's own first iteration with BOE <= --level (iterations + 1 when never; less noisy than the median
 curve's), and the median BOE at equal numbers of readings (--readings, default 95,155,215,275: the first iteration with at least that many
-n_samples). Markdown on stdout.
+n_samples), and "area at equal readings": the mean of the median BOE over reading counts 41, 47, ... up to the
+fewest readings any run ends with (each at the run's first iteration with at least that many). Markdown on stdout.
 """
 import argparse
 import csv
@@ -60,8 +61,10 @@ def main(argv):
         trials = sorted(trials)
         print(f"\n**{scenario}** ({method}, {len(trials)} paired trials)\n")
         print(f"| run | robots | iteration median BOE <= {a.level:g} m | ratio to {runs[0][0]} | readings then | "
-              "longest path then [m] | mean first iteration per trial | " + " | ".join(f"BOE @{n} readings" for n in readings) + " |")
-        print("|---|---|---|---|---|---|---|" + "---|" * len(readings))
+              "longest path then [m] | mean first iteration per trial | " + " | ".join(f"BOE @{n} readings" for n in readings) +
+              " | area at equal readings |")
+        print("|---|---|---|---|---|---|---|" + "---|" * (len(readings) + 1))
+        last = min(max(float(r["n_samples"]) for r in all_rows[scenario].values()) for _, all_rows, _ in runs)
         ref_first = None
         for k, (label, all_rows, robots) in enumerate(runs):
             rows = all_rows[scenario]
@@ -82,8 +85,13 @@ def main(argv):
             for n in readings:
                 it = next((i for i in iterations if float(rows[(trials[0], i)]["n_samples"]) >= n), None)
                 at.append(f"{median_at(rows, trials, it, 'boe_m'):.1f}" if it is not None else "–")
+            area = []
+            for n in range(41, int(last) + 1, 6):
+                it = next((i for i in iterations if float(rows[(trials[0], i)]["n_samples"]) >= n), None)
+                if it is not None:
+                    area.append(median_at(rows, trials, it, "boe_m"))
             print(f"| {label} | {robots} | {first if first is not None else '> ' + str(iterations[-1])} | {ratio} | "
-                  f"{then} | {mean_first:.1f} | " + " | ".join(at) + " |")
+                  f"{then} | {mean_first:.1f} | " + " | ".join(at) + f" | {sum(area) / len(area):.2f} |")
     return 0
 
 
