@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
@@ -98,6 +100,82 @@ __attribute__((target("avx2,fma"))) void multiplyAvx2(const double* A, Eigen::In
     for (Eigen::Index i = (j < m4 ? n8 : 0); i < n; ++i)
     {
       scalar(i, j);
+    }
+  }
+}
+
+// Rows i0 .. i0 + rows - 1 (rows <= 16) and columns j0 .. j0 + NC - 1 of C += A * B; kFull: rows == 16.
+template <int NC, bool kFull>
+__attribute__((target("avx2,fma"))) inline void accumulateBlockAvx2(const float* A, Eigen::Index lda, const float* B,
+                                                                   Eigen::Index ldb, float* C, Eigen::Index ldc,
+                                                                   Eigen::Index i0, Eigen::Index rows, Eigen::Index j0,
+                                                                   Eigen::Index kb, Eigen::Index ke)
+{
+  __m256i m0 = _mm256_set1_epi32(-1), m1 = m0;
+  if (!kFull)
+  {
+    const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    m0 = _mm256_cmpgt_epi32(_mm256_set1_epi32(static_cast<int>(rows)), lane);
+    m1 = _mm256_cmpgt_epi32(_mm256_set1_epi32(static_cast<int>(rows) - 8), lane);
+  }
+  __m256 c0[NC], c1[NC];
+  for (int j = 0; j < NC; ++j)
+  {
+    c0[j] = _mm256_setzero_ps();
+    c1[j] = _mm256_setzero_ps();
+  }
+  for (Eigen::Index k = kb; k < ke; ++k)
+  {
+    const float* a = A + k * lda + i0;
+    const __m256 a0 = kFull ? _mm256_loadu_ps(a) : _mm256_maskload_ps(a, m0);
+    const __m256 a1 = kFull ? _mm256_loadu_ps(a + 8) : _mm256_maskload_ps(a + 8, m1);
+    for (int j = 0; j < NC; ++j)
+    {
+      const __m256 b = _mm256_broadcast_ss(B + (j0 + j) * ldb + k);
+      c0[j] = _mm256_fmadd_ps(a0, b, c0[j]);
+      c1[j] = _mm256_fmadd_ps(a1, b, c1[j]);
+    }
+  }
+  for (int j = 0; j < NC; ++j)
+  {
+    float* c = C + (j0 + j) * ldc + i0;
+    if (kFull)
+    {
+      _mm256_storeu_ps(c, _mm256_add_ps(_mm256_loadu_ps(c), c0[j]));
+      _mm256_storeu_ps(c + 8, _mm256_add_ps(_mm256_loadu_ps(c + 8), c1[j]));
+    }
+    else
+    {
+      _mm256_maskstore_ps(c, m0, _mm256_add_ps(_mm256_maskload_ps(c, m0), c0[j]));
+      _mm256_maskstore_ps(c + 8, m1, _mm256_add_ps(_mm256_maskload_ps(c + 8, m1), c1[j]));
+    }
+  }
+}
+
+__attribute__((target("avx2,fma"))) void multiplyAccumulateAvx2(const float* A, Eigen::Index lda, const float* B,
+                                                                Eigen::Index ldb, float* C, Eigen::Index ldc,
+                                                                Eigen::Index n, Eigen::Index p, Eigen::Index m,
+                                                                Shape shape)
+{
+  const Eigen::Index m4 = m - m % 4;
+  // Columns of B outer (4 columns stay in L1), row blocks of A inner (A stays in L2).
+  for (Eigen::Index j0 = 0; j0 < m; j0 += (j0 < m4 ? 4 : 1))
+  {
+    for (Eigen::Index i0 = 0; i0 < n; i0 += 16)
+    {
+      const Eigen::Index rows = std::min<Eigen::Index>(16, n - i0);
+      const Eigen::Index kb = kBegin(shape, false, i0, j0), ke = kEnd(shape, p, i0 + rows - 1);
+      if (j0 < m4)
+      {
+        if (rows == 16)
+          accumulateBlockAvx2<4, true>(A, lda, B, ldb, C, ldc, i0, rows, j0, kb, ke);
+        else
+          accumulateBlockAvx2<4, false>(A, lda, B, ldb, C, ldc, i0, rows, j0, kb, ke);
+      }
+      else if (rows == 16)
+        accumulateBlockAvx2<1, true>(A, lda, B, ldb, C, ldc, i0, rows, j0, kb, ke);
+      else
+        accumulateBlockAvx2<1, false>(A, lda, B, ldb, C, ldc, i0, rows, j0, kb, ke);
     }
   }
 }
@@ -222,6 +300,31 @@ void multiply(const Eigen::MatrixXd& A, Shape shape, const Eigen::MatrixXd& B, E
   {
     C.noalias() = A * B;
   }
+}
+
+void multiplyAccumulate(const Eigen::Ref<const Eigen::MatrixXf>& A, Shape shape,
+                        const Eigen::Ref<const Eigen::MatrixXf>& B, Eigen::Ref<Eigen::MatrixXf> C)
+{
+  if (A.cols() != B.rows() || C.rows() != A.rows() || C.cols() != B.cols())
+    throw std::invalid_argument("multiplyAccumulate: " + std::to_string(A.rows()) + "x" + std::to_string(A.cols()) +
+                                " * " + std::to_string(B.rows()) + "x" + std::to_string(B.cols()) + " into " +
+                                std::to_string(C.rows()) + "x" + std::to_string(C.cols()));
+  if (A.rows() == 0 || B.cols() == 0 || A.cols() == 0)
+    return;
+#ifdef AJL_GP_HAVE_X86_DISPATCH
+  if (haveAvx2Kernel())
+  {
+    multiplyAccumulateAvx2(A.data(), A.outerStride(), B.data(), B.outerStride(), C.data(), C.outerStride(), A.rows(),
+                           A.cols(), B.cols(), shape);
+    return;
+  }
+#endif
+  if (shape == Shape::kLower)
+    C.noalias() += A.triangularView<Eigen::Lower>() * B;
+  else if (shape == Shape::kUpper)
+    C.noalias() += A.triangularView<Eigen::Upper>() * B;
+  else
+    C.noalias() += A * B;
 }
 
 bool addSeCross(const Eigen::MatrixXd& X1, const Eigen::MatrixXd& X2, const Eigen::VectorXd& lengthscales,

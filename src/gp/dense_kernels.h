@@ -27,6 +27,15 @@ enum class Shape
 void multiply(const Eigen::MatrixXd& A, Shape shape, const Eigen::MatrixXd& B, Eigen::MatrixXd& C,
               bool b_lower = false);
 
+/**
+ * @brief C += A * B in single precision (column-major floats, any outer strides). The posterior cache's V = L^-1 K
+ *        and its rank-b updates are float products of n x |Q| matrices; on AVX2/FMA CPUs this runs an 8-wide FMA
+ *        kernel (16 x 4 register block, masked loads for the last rows) instead of Eigen's 4-wide SSE2 one.
+ *        Zeros implied by the shape are skipped, not read.
+ */
+void multiplyAccumulate(const Eigen::Ref<const Eigen::MatrixXf>& A, Shape shape,
+                        const Eigen::Ref<const Eigen::MatrixXf>& B, Eigen::Ref<Eigen::MatrixXf> C);
+
 /** @brief Inverse of a lower-triangular matrix (zeros stored above the diagonal) by blocked recursion on multiply(). */
 Eigen::MatrixXd lowerInverse(const Eigen::MatrixXd& L);
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cholesky.h"
+#include "dense_kernels.h"
 
 namespace active_jammer_localization
 {
@@ -13,6 +14,9 @@ namespace gp
 {
 namespace
 {
+// Query rows per block of the rebuild's cross-covariance (n x 2048 doubles at a time).
+constexpr Eigen::Index kQueryBlock = 2048;
+
 /** @brief The noise diagonal s_n^2 w_i + alpha of GpRegressor for the noise scales w (standardised units). */
 Eigen::VectorXd noiseDiagonal(const GpRegressor& gp, const Eigen::VectorXd& w)
 {
@@ -82,11 +86,28 @@ void PosteriorCache::rebuild(const GpRegressor& gp)
   auto L = L_.topLeftCorner(n_, n_).triangularView<Eigen::Lower>();
   a_.head(n_) = L.solve(r);
 
-  V_.topRows(n_) = k.cross(X, query_).cast<float>();
+  // V = L^-1 K(X, Q) by query blocks: the double cross-covariance of one block at a time (not n x |Q| doubles),
+  // times the float inverse factor (a lower-shaped product runs at the FMA kernel's rate; a float triangular solve
+  // is Eigen's SSE2 loop).
+  const Eigen::MatrixXf Linv =
+      with_variance_ ? detail::lowerInverse(L_.topLeftCorner(n_, n_)).cast<float>() : Eigen::MatrixXf();
+  for (Eigen::Index q0 = 0; q0 < query_.rows(); q0 += kQueryBlock)
+  {
+    const Eigen::Index nq = std::min(kQueryBlock, query_.rows() - q0);
+    auto Vb = V_.block(0, q0, n_, nq);
+    if (with_variance_)
+    {
+      const Eigen::MatrixXf Kb = k.cross(X, query_.middleRows(q0, nq)).cast<float>();
+      Vb.setZero();
+      detail::multiplyAccumulate(Linv, detail::Shape::kLower, Kb, Vb);
+    }
+    else
+    {
+      Vb = k.cross(X, query_.middleRows(q0, nq)).cast<float>();
+    }
+  }
   if (with_variance_)
   {
-    Lf_ = L_.topLeftCorner(n_, n_).cast<float>();
-    Lf_.triangularView<Eigen::Lower>().solveInPlace(V_.topRows(n_));
     mean_std_ = prior_mean_ + (V_.topRows(n_).transpose() * a_.head(n_).cast<float>()).cast<double>();
     var_std_ = prior_var_ - V_.topRows(n_).colwise().squaredNorm().transpose().cast<double>();
   }
@@ -134,12 +155,14 @@ void PosteriorCache::append(const GpRegressor& gp)
   Eigen::MatrixXf Kbf = k.cross(Xb, query_).cast<float>();  // b x |Q|
   if (with_variance_)
   {
+    // New rows of V: L22^-1 (K(B, Q) - l^T V).
     if (n_ > 0)
-      Kbf.noalias() -= l.transpose().cast<float>() * V_.topRows(n_);
-    Kbf = S.cast<float>().triangularView<Eigen::Lower>().solve(Kbf);
-    V_.middleRows(n_, b) = Kbf;
-    mean_std_ += (Kbf.transpose() * a_.segment(n_, b).cast<float>()).cast<double>();
-    var_std_ -= Kbf.colwise().squaredNorm().transpose().cast<double>();
+      detail::multiplyAccumulate(-l.transpose().cast<float>(), detail::Shape::kDense, V_.topRows(n_), Kbf);
+    auto Vb = V_.middleRows(n_, b);
+    Vb.setZero();
+    detail::multiplyAccumulate(detail::lowerInverse(S).cast<float>(), detail::Shape::kLower, Kbf, Vb);
+    mean_std_ += (Vb.transpose() * a_.segment(n_, b).cast<float>()).cast<double>();
+    var_std_ -= Vb.colwise().squaredNorm().transpose().cast<double>();
   }
   else
   {

@@ -32,6 +32,38 @@ TEST(DenseKernels, MultiplyMatchesEigenForEveryShapeAndRemainder)
   }
 }
 
+TEST(DenseKernels, FloatMultiplyAccumulateMatchesEigenForEveryShapeRemainderAndStride)
+{
+  std::mt19937 rng(4);
+  for (int n : {1, 7, 8, 15, 16, 17, 50, 203})
+  {
+    for (int m : {1, 3, 4, 9, 130})
+    {
+      const Eigen::MatrixXf Lo = uniformMatrix(n, n, rng).triangularView<Eigen::Lower>().toDenseMatrix().cast<float>();
+      const Eigen::MatrixXf Up = Lo.transpose();
+      const Eigen::MatrixXf D = uniformMatrix(n, n + 3, rng).cast<float>();
+      // B and C as blocks of larger matrices: outer strides differ from the row counts.
+      const Eigen::MatrixXf Bbig = uniformMatrix(n + 5, m, rng).cast<float>();
+      const auto B = Bbig.topRows(n);
+      const Eigen::MatrixXf Bd = uniformMatrix(n + 3, m, rng).cast<float>();
+      const Eigen::MatrixXf C0 = uniformMatrix(n, m, rng).cast<float>();
+      Eigen::MatrixXf Cbig = Eigen::MatrixXf::Constant(n + 2, m, 7.0f);
+      auto check = [&](const Eigen::MatrixXf& A, Shape shape, const Eigen::MatrixXf& Bm, const Eigen::MatrixXf& ref) {
+        Cbig.topRows(n) = C0;
+        multiplyAccumulate(A, shape, Bm, Cbig.topRows(n));
+        EXPECT_LT((Cbig.topRows(n) - ref).cwiseAbs().maxCoeff(), 1e-5f * static_cast<float>(n)) << n << "x" << m;
+        EXPECT_EQ(Cbig.bottomRows(2).cwiseAbs().minCoeff(), 7.0f) << "rows below the block were written";
+      };
+      check(Lo, Shape::kLower, B, C0 + Lo * B);
+      check(Up, Shape::kUpper, B, C0 + Up * B);
+      check(D, Shape::kDense, Bd, C0 + D * Bd);
+    }
+  }
+  Eigen::MatrixXf C(2, 2);
+  EXPECT_THROW(multiplyAccumulate(Eigen::MatrixXf(2, 3), Shape::kDense, Eigen::MatrixXf(2, 2), C),
+               std::invalid_argument);
+}
+
 TEST(DenseKernels, LowerInverse)
 {
   std::mt19937 rng(2);

@@ -82,7 +82,6 @@ private:
   // capacity x |Q|: L^-1 K(X, Q) (variance) or K(X, Q) (mean-only). Single precision: it is the O(|Q| n^2) part,
   // and float halves its time and memory; the variance error stays ~1e-6 of the prior variance.
   Eigen::MatrixXf V_;
-  Eigen::MatrixXf Lf_;      // float copy of L for the big triangular solve
   Eigen::VectorXd prior_mean_;  // m(Q), standardised
   Eigen::VectorXd prior_var_;   // k(Q, Q), standardised
   Eigen::VectorXd mean_std_;    // posterior mean, standardised (variance mode)
