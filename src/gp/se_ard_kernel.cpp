@@ -103,14 +103,24 @@ Eigen::MatrixXd SeArdKernel::gramFromRows(const KernelWorkspace& ws) const
 Eigen::VectorXd SeArdKernel::contractTerm(const std::vector<Eigen::MatrixXd>& sq_diff, const Eigen::MatrixXd& K,
                                           const Eigen::MatrixXd& W) const
 {
-  const Eigen::MatrixXd M = W.cwiseProduct(K);
-  Eigen::VectorXd g(dim_ + 1);
-  g(0) = M.sum();  // dK/dlog s^2 = K
-  for (int d = 0; d < dim_; ++d)
+  // dK/dlog s^2 = K, dK/dlog l_d = K .* D_d / l_d^2. W, K and D_d are symmetric and D_d vanishes on the diagonal,
+  // so one pass over the strictly lower triangle gives every sum (a refit evaluates this hundreds of times).
+  const Eigen::Index n = K.rows();
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(dim_ + 1);
+  Eigen::VectorXd m(n);
+  for (Eigen::Index j = 0; j + 1 < n; ++j)
   {
-    // dK/dlog l_d = K .* D_d / l_d^2
-    g(d + 1) = M.cwiseProduct(sq_diff[static_cast<std::size_t>(d)]).sum() / (lengthscales_(d) * lengthscales_(d));
+    const Eigen::Index r = n - j - 1;
+    auto mj = m.head(r);
+    mj = W.col(j).tail(r).cwiseProduct(K.col(j).tail(r));
+    g(0) += mj.sum();
+    for (int d = 0; d < dim_; ++d)
+      g(d + 1) += mj.dot(sq_diff[static_cast<std::size_t>(d)].col(j).tail(r));
   }
+  g *= 2.0;
+  g(0) += W.diagonal().dot(K.diagonal());
+  for (int d = 0; d < dim_; ++d)
+    g(d + 1) /= lengthscales_(d) * lengthscales_(d);
   return g;
 }
 
