@@ -135,7 +135,7 @@ SurrogateUpdate BoundedGpSurrogate::update(const Eigen::MatrixXd& X, const Eigen
   const bool switched = exact_ != nullptr;
   if (switched)
     switchToMerged();
-  u.decision = policy_.next(static_cast<long>(table_.cells()));
+  u.decision = policy_.next(lmlCells());
   auto t0 = Clock::now();
   if (u.decision.refit)
   {
@@ -202,13 +202,18 @@ void BoundedGpSurrogate::switchToMerged()
 {
   gp_ = exact_->model();
   policy_ = exact_->refitPolicy();
-  // Growth is counted in cells from now on (the last refit "was" at the cells seen so far).
-  policy_.rebase(static_cast<long>(table_.cells()));
+  // Growth is counted in LML cells from now on (the last refit "was" at the cells seen so far).
+  policy_.rebase(lmlCells());
   lml_rows_ = exact_->stats().lml_rows;
   exact_rebuilds_ = exact_->stats().rebuilds;
   exact_.reset();  // its n x |Q| posterior goes before the merged one is allocated
   const int capacity = static_cast<int>(kCompactRatio) * params_.bounds.inducing_max + 64;
   cache_ = std::make_unique<PosteriorCache>(query_, params_.with_variance, capacity);
+}
+
+long BoundedGpSurrogate::lmlCells() const
+{
+  return static_cast<long>(std::min<Eigen::Index>(table_.cells(), params_.refit.lml_max_cells));
 }
 
 std::vector<Eigen::Index> BoundedGpSurrogate::selectCells(Eigen::Index m, std::vector<Eigen::Index>* centre_of,

@@ -3,6 +3,7 @@
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -220,6 +221,32 @@ TEST(BoundedGpSurrogate, CostStaysBoundedAndEveryReadingIsCounted)
   const double rmse = std::sqrt(err.squaredNorm() / 600.0);
   const double spread = std::sqrt((s.field.head(600).array() - s.field.head(600).mean()).square().mean());
   EXPECT_LT(rmse, 0.5 * spread);
+}
+
+TEST(BoundedGpSurrogate, GrowthBeyondTheLmlCellsNoLongerTriggersRefits)
+{
+  // Refits on 20 % growth, at least every 6th update; lml_max_cells 30. Each batch visits 20 new cells: while the
+  // cells fit in the LML, growth refits often; once they exceed 30, only every 6th update refits (the fit's input
+  // no longer grows).
+  Stream s;
+  SurrogateParams p = params(20, 400, 30, 6);
+  p.refit.refit_growth = 0.2;
+  BoundedGpSurrogate bounded(GpRegressor(), s.grid, p);
+  std::vector<int> refit_at;
+  for (int b = 0; b < 30; ++b)
+  {
+    Eigen::MatrixXd X = s.grid.middleRows(20 * b, 20);
+    Eigen::VectorXd y = s.field.segment(20 * b, 20), w = Eigen::VectorXd::Ones(20);
+    if (bounded.update(X, y, w).decision.refit)
+      refit_at.push_back(b);
+  }
+  ASSERT_EQ(bounded.regime(), Regime::kMerged);
+  ASSERT_GE(refit_at.size(), 3u);
+  // From the third batch on (60 cells > 30) the gaps are exactly refit_every.
+  for (std::size_t i = 1; i < refit_at.size(); ++i)
+    if (refit_at[i - 1] >= 2)
+      EXPECT_EQ(refit_at[i] - refit_at[i - 1], 6) << refit_at[i - 1];
+  EXPECT_EQ(bounded.refitPolicy().refits(), static_cast<int>(refit_at.size()));
 }
 
 TEST(BoundedGpSurrogate, SameInputSameNumbers)

@@ -30,8 +30,9 @@ namespace gp
  * reading). Between rebuilds each batch appends one exact row per cell it visited (the rank-b update of the
  * PosteriorCache); a rebuild compacts the rows when they reach twice the rows of a rebuild, and at every refit.
  * Refits maximise the exact LML of at most RefitParams::lml_max_cells cells' merged readings (the same selection)
- * and are triggered by growth in cells, not readings. So an update costs O(|Q| m b) for m rows and b visited cells,
- * a rebuild O(m^3 + |Q| m^2) and one LML evaluation O(lml_max_cells^3), whatever the number of readings.
+ * and are triggered by growth in those LML cells, not readings (beyond lml_max_cells by refit_every alone). So an
+ * update costs O(|Q| m b) for m rows and b visited cells, a rebuild O(m^3 + |Q| m^2) and one LML evaluation
+ * O(lml_max_cells^3), whatever the number of readings.
  */
 class BoundedGpSurrogate : public Surrogate
 {
@@ -71,6 +72,9 @@ private:
   /** @brief Re-choose the rows (all cells, or centres) with gp_'s hyperparameters and the given scaling; condition
    *         gp_ on them and rebuild the posterior. */
   void rebuild(const TargetScaling& scaling);
+  /** @brief The cells a refit's LML sees, min(cells, RefitParams::lml_max_cells): what the refit policy's growth
+   *         counts (more cells than the LML takes do not change the fit's input size, only refit_every applies). */
+  long lmlCells() const;
   /** @brief Refit on the LML cells; gp_ gets the new hyperparameters (conditioned by the next rebuild()). */
   bool refit(const RefitDecision& d);
   /**
