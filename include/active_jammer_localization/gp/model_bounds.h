@@ -18,8 +18,8 @@ struct ModelBounds
   int exact_max_readings = 200;
   /** @brief Merged regime: the rows of the GP after a rebuild, at most this many cells: every visited cell while
    *         they fit (the exact GP on the readings), else as many centre cells (half at the highest readings, half
-   *         by coverage) that absorb the readings of the others with a displacement variance. [300] */
-  int inducing_max = 300;
+   *         by coverage) that absorb the readings of the others with a displacement variance. [100] */
+  int inducing_max = 100;
 };
 
 }  // namespace gp

@@ -26,8 +26,8 @@ struct RefitParams
   /** @brief Once readings are merged per cell (BoundedGpSurrogate above ModelBounds::exact_max_readings), a refit
    *         maximises the exact LML of at most this many cells' merged readings (all of them while they fit; else
    *         half at the highest readings, half by coverage), so one LML evaluation costs at most O(lml_max_cells^3).
-   *         The exact regime refits on all readings, as before. [200] */
-  int lml_max_cells = 200;
+   *         The exact regime refits on all readings, as before. [100] */
+  int lml_max_cells = 100;
 };
 
 /** @brief What one update of the surrogate does: an incremental update, or a refit (cold or warm) and its effort. */
