@@ -48,7 +48,9 @@ TEST(DenseKernels, FloatMultiplyAccumulateMatchesEigenForEveryShapeRemainderAndS
       const Eigen::MatrixXf Bd = uniformMatrix(n + 3, m, rng).cast<float>();
       const Eigen::MatrixXf C0 = uniformMatrix(n, m, rng).cast<float>();
       Eigen::MatrixXf Cbig = Eigen::MatrixXf::Constant(n + 2, m, 7.0f);
-      auto check = [&](const Eigen::MatrixXf& A, Shape shape, const Eigen::MatrixXf& Bm, const Eigen::MatrixXf& ref) {
+      // Bm as a Ref: a const MatrixXf& would copy the block B and lose its outer stride.
+      auto check = [&](const Eigen::MatrixXf& A, Shape shape, const Eigen::Ref<const Eigen::MatrixXf>& Bm,
+                       const Eigen::MatrixXf& ref) {
         Cbig.topRows(n) = C0;
         multiplyAccumulate(A, shape, Bm, Cbig.topRows(n));
         EXPECT_LT((Cbig.topRows(n) - ref).cwiseAbs().maxCoeff(), 1e-5f * static_cast<float>(n)) << n << "x" << m;
