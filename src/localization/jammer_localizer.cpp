@@ -361,6 +361,21 @@ bool JammerLocalizer::peakFinished(const JammerEstimate& e) const
          unmeasuredAbove(e.sme, e.peak_dbm).empty();
 }
 
+int JammerLocalizer::unreadNeighbour(const world::Cell& c) const
+{
+  const world::FeasibleSet& F = world_.feasibleSet();
+  const Eigen::VectorXd& mean = posteriorMean();
+  int best = -1;
+  for (int dj = -1; dj <= 1; ++dj)
+    for (int di = -1; di <= 1; ++di)
+    {
+      const int k = F.indexOf(world::Cell{c.i + di, c.j + dj});
+      if (k >= 0 && k != agent() && visits_[k] == 0 && !isCommittedTarget(k) && (best < 0 || mean[k] > mean[best]))
+        best = k;
+    }
+  return best;
+}
+
 bool JammerLocalizer::searchFurther(AcquireResult& out)
 {
   const std::vector<JammerEstimate>& jammers = estimates_.jammers;
@@ -374,6 +389,18 @@ bool JammerLocalizer::searchFurther(AcquireResult& out)
       finished.push_back(&e);
     else if (unfinished == nullptr)
       unfinished = &e;
+  }
+  // The field's peak is sharper than the model's: an unread neighbour of a finished estimate's best reading may
+  // hold the jammer although its UCB is below that reading. Read those cells before leaving the peak.
+  for (const JammerEstimate* e : finished)
+  {
+    const int n = unreadNeighbour(e->boe.cell);
+    if (n >= 0)
+    {
+      out.target = world_.feasibleSet().cell(static_cast<std::size_t>(n));
+      out.search = true;
+      return true;
+    }
   }
   if (unfinished != nullptr)
   {

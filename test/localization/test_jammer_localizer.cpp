@@ -298,7 +298,7 @@ namespace
 {
 /** @brief A jammer at F index `peak` measured out: a reading at every F cell within radius_m of it, -45 dBm at the
  *         peak falling 20 dB per decade of distance; the rest of F unmeasured. */
-void measureOutPeak(JammerLocalizer& loc, const world::WorldModel& w, int peak, double radius_m)
+void measureOutPeak(JammerLocalizer& loc, const world::WorldModel& w, int peak, double radius_m, int skip = -1)
 {
   const world::FeasibleSet& F = w.feasibleSet();
   const world::GridGeometry& g = w.geometry();
@@ -307,7 +307,7 @@ void measureOutPeak(JammerLocalizer& loc, const world::WorldModel& w, int peak, 
   {
     const world::Cell c = F.cell(k);
     const double d = std::hypot(c.i - pc.i, c.j - pc.j) * g.resolution;
-    if (d <= radius_m)
+    if (d <= radius_m && static_cast<int>(k) != skip)
       loc.addReading(at(w, static_cast<int>(k), -45.0 - 20.0 * std::log10(std::max(d, 1.0))));
   }
 }
@@ -364,6 +364,40 @@ TEST(JammerLocalizer, SearchLeavesAMeasuredOutPeakForWhereAJammerCanStillBe)
   addBump(*fresh, w, peak, 30);
   ASSERT_TRUE(fresh->update());
   EXPECT_FALSE(fresh->acquire().search);
+}
+
+TEST(JammerLocalizer, SearchReadsTheUnreadNeighboursOfAMeasuredOutPeakFirst)
+{
+  // The model smooths the field's sharp peak, so an unread neighbour of the best reading can hold the jammer with
+  // a UCB below that reading: the search reads it before it leaves the peak.
+  const world::WorldModel& w = tinyWorld();
+  const world::FeasibleSet& F = w.feasibleSet();
+  const int peak = static_cast<int>(F.size()) / 3;
+  const world::Cell pc = F.cell(peak);
+  LocalizerParams p = bestProfile();
+  p.search_jammers = true;
+  p.lobe_margin_db = 10.0;  // as in SearchLeavesAMeasuredOutPeakForWhereAJammerCanStillBe
+  int gap = -1;  // a diagonal neighbour of the peak, left unread
+  for (int di : {-1, 1})
+    for (int dj : {-1, 1})
+      if (gap < 0)
+        gap = F.indexOf(world::Cell{pc.i + di, pc.j + dj});
+  ASSERT_GE(gap, 0);
+  JammerLocalizer loc(w, p, pc);
+  measureOutPeak(loc, w, peak, p.local_radius_m + 4.0, gap);
+  ASSERT_TRUE(loc.update());
+  ASSERT_FALSE(loc.estimates().jammers.empty());
+  ASSERT_EQ(loc.estimates().jammers.front().boe.cell, pc);
+  const AcquireResult a = loc.acquire();
+  EXPECT_TRUE(a.search);
+  ASSERT_TRUE(a.target.has_value());
+  EXPECT_EQ(*a.target, F.cell(static_cast<std::size_t>(gap)));
+  // Once it is read, the search goes on to the unexplained UCB as before.
+  loc.addReading(at(w, gap, -45.0 - 20.0 * std::log10(std::hypot(1.0, 1.0) * w.geometry().resolution)));
+  ASSERT_TRUE(loc.update());
+  const AcquireResult b = loc.acquire();
+  EXPECT_TRUE(b.search);
+  EXPECT_FALSE(b.target.has_value());
 }
 
 TEST(JammerLocalizer, SearchHasNothingToDoWithoutAJammer)

@@ -233,6 +233,9 @@ private:
   /** @brief A jammer estimate whose peak is measured out: its best reading lies within exploit_radius_m of its
    *         mean's peak and unmeasuredAbove() is empty around it. */
   bool peakFinished(const JammerEstimate& e) const;
+  /** @brief The highest-mean F cell of the 8-neighbourhood of `c` without a reading (not the agent's, not
+   *         committed), -1 if none. */
+  int unreadNeighbour(const world::Cell& c) const;
   /** @brief The search for further jammers (LocalizerParams::search_jammers; docs/LOCALIZATION.md): once the first
    *         estimate is finished, refine a newer unfinished one, else replace the acquisition map by the
    *         unexplained UCB. @return false when it has nothing to do (the usual steps apply). */
