@@ -130,8 +130,9 @@ kappa: 2.0
 # Most jammer estimates the localizer reports per update (0 when every reading is at the floor). Range: >= 1. Default
 # 4.
 max_jammers: 4
-# Keep searching for further jammers once the first estimate is measured out (docs/LOCALIZATION.md). Default false.
-search_jammers: false
+# Keep searching for further jammers once the first estimate is measured out (docs/LOCALIZATION.md). Default: the
+# profile's (best: true).
+# search_jammers: true
 # A team sharing this model: robot names (YAML list, or one comma-separated string); each robot's pose is
 # <name>/<robot_frame>, its acquisition map and target go to <name>/acquisition_raw for its own aucb_planner
 # (docs/ROS.md "Teams"); absent = one robot at robot_frame.

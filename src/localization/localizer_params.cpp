@@ -52,6 +52,7 @@ LocalizerParams bestProfile()
   p.warm_max_fit_iterations = 50;
   p.exploit = true;
   p.local_every = 1;
+  p.search_jammers = true;
   return p;
 }
 

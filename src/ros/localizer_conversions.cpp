@@ -86,7 +86,7 @@ void loadLocalizerParams(const ParamReader& r, localization::LocalizerParams& p)
   r.override("stop_radius", p.stop_radius_m);
   r.override("stop_region", p.stop_region_m);
   p.max_jammers = r.get<int>("max_jammers");
-  p.search_jammers = r.get<bool>("search_jammers");
+  r.override("search_jammers", p.search_jammers);
   p.team_hallucinations = r.get<int>("team_hallucinations");
   localization::validate(p);
 }

@@ -264,7 +264,7 @@ std::vector<ParamSpec> buildTable()
           .atLeast(1),
       Spec("search_jammers", kGpMapper, kBool,
            "Keep searching for further jammers once the first estimate is measured out (docs/LOCALIZATION.md)")
-          .def(false),
+          .profile(true),
       Spec("robots", kGpMapper, kString,
            "A team sharing this model: robot names (YAML list, or one comma-separated string); each robot's pose is "
            "<name>/<robot_frame>, its acquisition map and target go to <name>/acquisition_raw for its own "
