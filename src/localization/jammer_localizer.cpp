@@ -327,7 +327,7 @@ std::vector<int> JammerLocalizer::unmeasuredAbove(const Estimate& peak, double l
       if (std::hypot(di * g.resolution, dj * g.resolution) > params_.local_radius_m)
         continue;
       const int k = F.indexOf(world::Cell{peak.cell.i + di, peak.cell.j + dj});
-      if (k < 0 || k == agent() || visits_[k] > 0 || isCommittedTarget(k))
+      if (!unreadCandidate(k))
         continue;
       if (mean[k] + params_.kappa * std::sqrt(std::max(variance[k], 0.0)) > level)
         out.push_back(k);
@@ -361,6 +361,11 @@ bool JammerLocalizer::peakFinished(const JammerEstimate& e) const
          unmeasuredAbove(e.sme, e.peak_dbm).empty();
 }
 
+bool JammerLocalizer::unreadCandidate(int k) const
+{
+  return k >= 0 && k != agent() && visits_[k] == 0 && !isCommittedTarget(k);
+}
+
 int JammerLocalizer::unreadNeighbour(const world::Cell& c) const
 {
   const world::FeasibleSet& F = world_.feasibleSet();
@@ -370,7 +375,7 @@ int JammerLocalizer::unreadNeighbour(const world::Cell& c) const
     for (int di = -1; di <= 1; ++di)
     {
       const int k = F.indexOf(world::Cell{c.i + di, c.j + dj});
-      if (k >= 0 && k != agent() && visits_[k] == 0 && !isCommittedTarget(k) && (best < 0 || mean[k] > mean[best]))
+      if (unreadCandidate(k) && (best < 0 || mean[k] > mean[best]))
         best = k;
     }
   return best;
@@ -494,7 +499,7 @@ AcquireResult JammerLocalizer::acquire(int robot)
       // Exploitation: the highest-mean unmeasured cell of the small credible region (else its best acquisition).
       int best = -1;
       for (int k : e.region)
-        if (k != agent() && !isCommittedTarget(k) && visits_[k] == 0 && (best < 0 || mean[k] > mean[best]))
+        if (unreadCandidate(k) && (best < 0 || mean[k] > mean[best]))
           best = k;
       if (best < 0)
         for (int k : e.region)

@@ -233,6 +233,9 @@ private:
   /** @brief A jammer estimate whose peak is measured out: its best reading lies within exploit_radius_m of its
    *         mean's peak and unmeasuredAbove() is empty around it. */
   bool peakFinished(const JammerEstimate& e) const;
+  /** @brief F index k (may be -1) is a cell a robot can still be sent to read: in F, not the active robot's cell,
+   *         no reading yet, not a committed target. */
+  bool unreadCandidate(int k) const;
   /** @brief The highest-mean F cell of the 8-neighbourhood of `c` without a reading (not the agent's, not
    *         committed), -1 if none. */
   int unreadNeighbour(const world::Cell& c) const;
