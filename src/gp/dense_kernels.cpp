@@ -109,7 +109,7 @@ template <int NC, bool kFull>
 __attribute__((target("avx2,fma"))) inline void accumulateBlockAvx2(const float* A, Eigen::Index lda, const float* B,
                                                                    Eigen::Index ldb, float* C, Eigen::Index ldc,
                                                                    Eigen::Index i0, Eigen::Index rows, Eigen::Index j0,
-                                                                   Eigen::Index kb, Eigen::Index ke)
+                                                                   Eigen::Index kb, Eigen::Index ke, bool assign)
 {
   __m256i m0 = _mm256_set1_epi32(-1), m1 = m0;
   if (!kFull)
@@ -141,13 +141,13 @@ __attribute__((target("avx2,fma"))) inline void accumulateBlockAvx2(const float*
     float* c = C + (j0 + j) * ldc + i0;
     if (kFull)
     {
-      _mm256_storeu_ps(c, _mm256_add_ps(_mm256_loadu_ps(c), c0[j]));
-      _mm256_storeu_ps(c + 8, _mm256_add_ps(_mm256_loadu_ps(c + 8), c1[j]));
+      _mm256_storeu_ps(c, assign ? c0[j] : _mm256_add_ps(_mm256_loadu_ps(c), c0[j]));
+      _mm256_storeu_ps(c + 8, assign ? c1[j] : _mm256_add_ps(_mm256_loadu_ps(c + 8), c1[j]));
     }
     else
     {
-      _mm256_maskstore_ps(c, m0, _mm256_add_ps(_mm256_maskload_ps(c, m0), c0[j]));
-      _mm256_maskstore_ps(c + 8, m1, _mm256_add_ps(_mm256_maskload_ps(c + 8, m1), c1[j]));
+      _mm256_maskstore_ps(c, m0, assign ? c0[j] : _mm256_add_ps(_mm256_maskload_ps(c, m0), c0[j]));
+      _mm256_maskstore_ps(c + 8, m1, assign ? c1[j] : _mm256_add_ps(_mm256_maskload_ps(c + 8, m1), c1[j]));
     }
   }
 }
@@ -155,7 +155,7 @@ __attribute__((target("avx2,fma"))) inline void accumulateBlockAvx2(const float*
 __attribute__((target("avx2,fma"))) void multiplyAccumulateAvx2(const float* A, Eigen::Index lda, const float* B,
                                                                 Eigen::Index ldb, float* C, Eigen::Index ldc,
                                                                 Eigen::Index n, Eigen::Index p, Eigen::Index m,
-                                                                Shape shape)
+                                                                Shape shape, bool assign)
 {
   const Eigen::Index m4 = m - m % 4;
   // Columns of B outer (4 columns stay in L1), row blocks of A inner (A stays in L2).
@@ -168,14 +168,14 @@ __attribute__((target("avx2,fma"))) void multiplyAccumulateAvx2(const float* A, 
       if (j0 < m4)
       {
         if (rows == 16)
-          accumulateBlockAvx2<4, true>(A, lda, B, ldb, C, ldc, i0, rows, j0, kb, ke);
+          accumulateBlockAvx2<4, true>(A, lda, B, ldb, C, ldc, i0, rows, j0, kb, ke, assign);
         else
-          accumulateBlockAvx2<4, false>(A, lda, B, ldb, C, ldc, i0, rows, j0, kb, ke);
+          accumulateBlockAvx2<4, false>(A, lda, B, ldb, C, ldc, i0, rows, j0, kb, ke, assign);
       }
       else if (rows == 16)
-        accumulateBlockAvx2<1, true>(A, lda, B, ldb, C, ldc, i0, rows, j0, kb, ke);
+        accumulateBlockAvx2<1, true>(A, lda, B, ldb, C, ldc, i0, rows, j0, kb, ke, assign);
       else
-        accumulateBlockAvx2<1, false>(A, lda, B, ldb, C, ldc, i0, rows, j0, kb, ke);
+        accumulateBlockAvx2<1, false>(A, lda, B, ldb, C, ldc, i0, rows, j0, kb, ke, assign);
     }
   }
 }
@@ -204,47 +204,60 @@ __attribute__((target("avx2,fma"))) inline __m256d expNonPositive(__m256d x)
   return _mm256_mul_pd(e, _mm256_castsi256_pd(n64));
 }
 
-__attribute__((target("avx2,fma"))) void addSeCrossAvx2(const double* a0, const double* a1, const double* a2,
-                                                        Eigen::Index n, const Eigen::MatrixXd& B, int d,
-                                                        double variance, double* out, Eigen::Index ldo)
+// One term of seCross() with the inputs already divided by its lengthscales.
+struct ScaledSeTerm
 {
-  const Eigen::Index n4 = n - n % 4;
-  const __m256d half = _mm256_set1_pd(-0.5), var = _mm256_set1_pd(variance);
-  for (Eigen::Index j = 0; j < B.rows(); ++j)
+  Eigen::MatrixXd A, B;
+  double variance = 0.0;
+};
+
+template <int NT>
+__attribute__((target("avx2,fma"))) void seCrossAvx2(const ScaledSeTerm* terms, int d, double* out, Eigen::Index ldo)
+{
+  const Eigen::Index n = terms[0].A.rows(), n4 = n - n % 4;
+  const __m256d half = _mm256_set1_pd(-0.5);
+  const double* a[NT][3];
+  __m256d var[NT];
+  for (int t = 0; t < NT; ++t)
   {
-    const __m256d b0 = _mm256_set1_pd(B(j, 0));
-    const __m256d b1 = _mm256_set1_pd(d > 1 ? B(j, 1) : 0.0);
-    const __m256d b2 = _mm256_set1_pd(d > 2 ? B(j, 2) : 0.0);
+    for (int c = 0; c < 3; ++c)
+      a[t][c] = c < d ? terms[t].A.col(c).data() : nullptr;
+    var[t] = _mm256_set1_pd(terms[t].variance);
+  }
+  for (Eigen::Index j = 0; j < terms[0].B.rows(); ++j)
+  {
+    __m256d b[NT][3];
+    for (int t = 0; t < NT; ++t)
+      for (int c = 0; c < 3; ++c)
+        b[t][c] = _mm256_set1_pd(c < d ? terms[t].B(j, c) : 0.0);
     double* o = out + j * ldo;
     for (Eigen::Index i = 0; i < n4; i += 4)
     {
-      __m256d t = _mm256_sub_pd(_mm256_loadu_pd(a0 + i), b0);
-      __m256d r = _mm256_mul_pd(t, t);
-      if (d > 1)
+      __m256d sum = _mm256_setzero_pd();
+      for (int t = 0; t < NT; ++t)
       {
-        t = _mm256_sub_pd(_mm256_loadu_pd(a1 + i), b1);
-        r = _mm256_fmadd_pd(t, t, r);
+        __m256d u = _mm256_sub_pd(_mm256_loadu_pd(a[t][0] + i), b[t][0]);
+        __m256d r = _mm256_mul_pd(u, u);
+        for (int c = 1; c < d; ++c)
+        {
+          u = _mm256_sub_pd(_mm256_loadu_pd(a[t][c] + i), b[t][c]);
+          r = _mm256_fmadd_pd(u, u, r);
+        }
+        sum = _mm256_fmadd_pd(var[t], expNonPositive(_mm256_mul_pd(half, r)), sum);
       }
-      if (d > 2)
-      {
-        t = _mm256_sub_pd(_mm256_loadu_pd(a2 + i), b2);
-        r = _mm256_fmadd_pd(t, t, r);
-      }
-      const __m256d k = expNonPositive(_mm256_mul_pd(half, r));
-      _mm256_storeu_pd(o + i, _mm256_fmadd_pd(var, k, _mm256_loadu_pd(o + i)));
+      _mm256_storeu_pd(o + i, sum);
     }
     for (Eigen::Index i = n4; i < n; ++i)
     {
-      double r = (a0[i] - B(j, 0)) * (a0[i] - B(j, 0));
-      if (d > 1)
+      double sum = 0.0;
+      for (int t = 0; t < NT; ++t)
       {
-        r += (a1[i] - B(j, 1)) * (a1[i] - B(j, 1));
+        double r = 0.0;
+        for (int c = 0; c < d; ++c)
+          r += (a[t][c][i] - terms[t].B(j, c)) * (a[t][c][i] - terms[t].B(j, c));
+        sum += terms[t].variance * std::exp(-0.5 * r);
       }
-      if (d > 2)
-      {
-        r += (a2[i] - B(j, 2)) * (a2[i] - B(j, 2));
-      }
-      o[i] += variance * std::exp(-0.5 * r);
+      o[i] = sum;
     }
   }
 }
@@ -303,22 +316,30 @@ void multiply(const Eigen::MatrixXd& A, Shape shape, const Eigen::MatrixXd& B, E
 }
 
 void multiplyAccumulate(const Eigen::Ref<const Eigen::MatrixXf>& A, Shape shape,
-                        const Eigen::Ref<const Eigen::MatrixXf>& B, Eigen::Ref<Eigen::MatrixXf> C)
+                        const Eigen::Ref<const Eigen::MatrixXf>& B, Eigen::Ref<Eigen::MatrixXf> C, bool assign)
 {
   if (A.cols() != B.rows() || C.rows() != A.rows() || C.cols() != B.cols())
     throw std::invalid_argument("multiplyAccumulate: " + std::to_string(A.rows()) + "x" + std::to_string(A.cols()) +
                                 " * " + std::to_string(B.rows()) + "x" + std::to_string(B.cols()) + " into " +
                                 std::to_string(C.rows()) + "x" + std::to_string(C.cols()));
-  if (A.rows() == 0 || B.cols() == 0 || A.cols() == 0)
+  if (A.rows() == 0 || B.cols() == 0)
     return;
+  if (A.cols() == 0)
+  {
+    if (assign)
+      C.setZero();
+    return;
+  }
 #ifdef AJL_GP_HAVE_X86_DISPATCH
   if (haveAvx2Kernel())
   {
     multiplyAccumulateAvx2(A.data(), A.outerStride(), B.data(), B.outerStride(), C.data(), C.outerStride(), A.rows(),
-                           A.cols(), B.cols(), shape);
+                           A.cols(), B.cols(), shape, assign);
     return;
   }
 #endif
+  if (assign)
+    C.setZero();
   if (shape == Shape::kLower)
     C.noalias() += A.triangularView<Eigen::Lower>() * B;
   else if (shape == Shape::kUpper)
@@ -327,26 +348,34 @@ void multiplyAccumulate(const Eigen::Ref<const Eigen::MatrixXf>& A, Shape shape,
     C.noalias() += A * B;
 }
 
-bool addSeCross(const Eigen::MatrixXd& X1, const Eigen::MatrixXd& X2, const Eigen::VectorXd& lengthscales,
-                double variance, Eigen::MatrixXd& out)
+bool seCross(const Eigen::MatrixXd& X1, const Eigen::MatrixXd& X2, std::initializer_list<SeTerm> terms,
+             Eigen::MatrixXd& out)
 {
 #ifdef AJL_GP_HAVE_X86_DISPATCH
-  const int d = static_cast<int>(lengthscales.size());
-  if (!haveAvx2Kernel() || d > 3 || d < 1 || X1.cols() != d || X2.cols() != d || out.rows() != X1.rows() ||
-      out.cols() != X2.rows())
-  {
+  const int d = static_cast<int>(X1.cols());
+  if (!haveAvx2Kernel() || d > 3 || d < 1 || X2.cols() != d || terms.size() < 1 || terms.size() > 2)
     return false;
+  ScaledSeTerm scaled[2];
+  int nt = 0;
+  for (const SeTerm& t : terms)
+  {
+    if (t.lengthscales.size() != d)
+      return false;
+    scaled[nt].A = X1 * t.lengthscales.cwiseInverse().asDiagonal();
+    scaled[nt].B = X2 * t.lengthscales.cwiseInverse().asDiagonal();
+    scaled[nt].variance = t.variance;
+    ++nt;
   }
-  const Eigen::MatrixXd A = X1 * lengthscales.cwiseInverse().asDiagonal();
-  const Eigen::MatrixXd B = X2 * lengthscales.cwiseInverse().asDiagonal();
-  addSeCrossAvx2(A.col(0).data(), d > 1 ? A.col(1).data() : nullptr, d > 2 ? A.col(2).data() : nullptr, A.rows(), B,
-                 d, variance, out.data(), out.outerStride());
+  out.resize(X1.rows(), X2.rows());
+  if (nt == 1)
+    seCrossAvx2<1>(scaled, d, out.data(), out.outerStride());
+  else
+    seCrossAvx2<2>(scaled, d, out.data(), out.outerStride());
   return true;
 #else
   (void)X1;
   (void)X2;
-  (void)lengthscales;
-  (void)variance;
+  (void)terms;
   (void)out;
   return false;
 #endif

@@ -98,8 +98,7 @@ void PosteriorCache::rebuild(const GpRegressor& gp)
     if (with_variance_)
     {
       const Eigen::MatrixXf Kb = k.cross(X, query_.middleRows(q0, nq)).cast<float>();
-      Vb.setZero();
-      detail::multiplyAccumulate(Linv, detail::Shape::kLower, Kb, Vb);
+      detail::multiplyAccumulate(Linv, detail::Shape::kLower, Kb, Vb, true);
     }
     else
     {
@@ -159,8 +158,7 @@ void PosteriorCache::append(const GpRegressor& gp)
     if (n_ > 0)
       detail::multiplyAccumulate(-l.transpose().cast<float>(), detail::Shape::kDense, V_.topRows(n_), Kbf);
     auto Vb = V_.middleRows(n_, b);
-    Vb.setZero();
-    detail::multiplyAccumulate(detail::lowerInverse(S).cast<float>(), detail::Shape::kLower, Kbf, Vb);
+    detail::multiplyAccumulate(detail::lowerInverse(S).cast<float>(), detail::Shape::kLower, Kbf, Vb, true);
     mean_std_ += (Vb.transpose() * a_.segment(n_, b).cast<float>()).cast<double>();
     var_std_ -= Vb.colwise().squaredNorm().transpose().cast<double>();
   }

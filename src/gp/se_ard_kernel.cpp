@@ -68,8 +68,8 @@ std::vector<std::string> SeArdKernel::paramNames() const
 
 Eigen::MatrixXd SeArdKernel::cross(const Eigen::MatrixXd& X1, const Eigen::MatrixXd& X2) const
 {
-  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(X1.rows(), X2.rows());
-  if (detail::addSeCross(X1, X2, lengthscales_, variance_, K))
+  Eigen::MatrixXd K;
+  if (detail::seCross(X1, X2, {{lengthscales_, variance_}}, K))
   {
     return K;
   }
@@ -92,8 +92,8 @@ Eigen::MatrixXd SeArdKernel::gramFromSqDiff(const std::vector<Eigen::MatrixXd>& 
 
 Eigen::MatrixXd SeArdKernel::gramFromRows(const KernelWorkspace& ws) const
 {
-  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(ws.X.rows(), ws.X.rows());
-  if (detail::addSeCross(ws.X, ws.X, lengthscales_, variance_, K))  // exactly symmetric: (a-b)^2 = (b-a)^2
+  Eigen::MatrixXd K;
+  if (detail::seCross(ws.X, ws.X, {{lengthscales_, variance_}}, K))  // exactly symmetric: (a-b)^2 = (b-a)^2
   {
     return K;
   }

@@ -93,9 +93,9 @@ std::vector<std::string> TwoScaleSeKernel::paramNames() const
 
 Eigen::MatrixXd TwoScaleSeKernel::cross(const Eigen::MatrixXd& X1, const Eigen::MatrixXd& X2) const
 {
-  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(X1.rows(), X2.rows());
-  if (detail::addSeCross(X1, X2, long_.lengthscales(), long_.variance(), K) &&
-      detail::addSeCross(X1, X2, short_.lengthscales(), short_.variance(), K))
+  Eigen::MatrixXd K;
+  if (detail::seCross(X1, X2, {{long_.lengthscales(), long_.variance()}, {short_.lengthscales(), short_.variance()}},
+                      K))
   {
     return K;
   }

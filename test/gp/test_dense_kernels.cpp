@@ -55,6 +55,11 @@ TEST(DenseKernels, FloatMultiplyAccumulateMatchesEigenForEveryShapeRemainderAndS
         multiplyAccumulate(A, shape, Bm, Cbig.topRows(n));
         EXPECT_LT((Cbig.topRows(n) - ref).cwiseAbs().maxCoeff(), 1e-5f * static_cast<float>(n)) << n << "x" << m;
         EXPECT_EQ(Cbig.bottomRows(2).cwiseAbs().minCoeff(), 7.0f) << "rows below the block were written";
+        // assign: C = A * B, whatever C held.
+        Cbig.topRows(n) = C0;
+        multiplyAccumulate(A, shape, Bm, Cbig.topRows(n), true);
+        EXPECT_LT((Cbig.topRows(n) - (ref - C0)).cwiseAbs().maxCoeff(), 1e-5f * static_cast<float>(n)) << n;
+        EXPECT_EQ(Cbig.bottomRows(2).cwiseAbs().minCoeff(), 7.0f) << "rows below the block were written";
       };
       check(Lo, Shape::kLower, B, C0 + Lo * B);
       check(Up, Shape::kUpper, B, C0 + Up * B);
@@ -79,36 +84,50 @@ TEST(DenseKernels, LowerInverse)
   }
 }
 
-TEST(DenseKernels, SeCrossMatchesEigenExp)
+TEST(DenseKernels, SeCrossOfOneAndTwoTermsMatchesEigenExp)
 {
   constexpr double kEps = 2.220446049250313e-16;
   std::mt19937 rng(3);
   for (int d : {1, 2, 3})
   {
     Eigen::MatrixXd A = uniformMatrix(37, d, rng), B = uniformMatrix(11, d, rng) * 3.0;
-    Eigen::VectorXd l = Eigen::VectorXd::LinSpaced(d, 0.02, 0.7);
-    Eigen::MatrixXd out = Eigen::MatrixXd::Constant(37, 11, 0.25);
-    if (!addSeCross(A, B, l, 1.7, out))
+    const Eigen::VectorXd l1 = Eigen::VectorXd::LinSpaced(d, 0.02, 0.7), l2 = Eigen::VectorXd::LinSpaced(d, 1.5, 4.0);
+    // Stale values in out must not leak into the result: seCross writes, it does not add.
+    Eigen::MatrixXd one = Eigen::MatrixXd::Constant(37, 11, 0.25), two = one;
+    if (!seCross(A, B, {{l1, 1.7}}, one))
     {
       GTEST_SKIP() << "no AVX2 on this CPU";
     }
+    ASSERT_TRUE(seCross(A, B, {{l1, 1.7}, {l2, 0.6}}, two));
+    ASSERT_EQ(two.rows(), 37);
+    ASSERT_EQ(two.cols(), 11);
     for (int i = 0; i < 37; ++i)
     {
       for (int j = 0; j < 11; ++j)
       {
         // The exp itself is ~1 ulp; each scaled difference u = (a - b) / l carries the rounding of |a| / l + |b| / l,
         // which reaches r as 2 |u| times that and exp(-r / 2) as half of it.
-        double r = 0.0, input = 0.0;
-        for (int k = 0; k < d; ++k)
-        {
-          const double u = (A(i, k) - B(j, k)) / l(k);
-          r += u * u;
-          input += std::abs(u) * (std::abs(A(i, k)) + std::abs(B(j, k))) / l(k);
-        }
-        const double e = 1.7 * std::exp(-0.5 * r);
-        const double ref = 0.25 + e;
-        EXPECT_NEAR(out(i, j), ref, 4.0 * kEps * std::abs(ref) + 2.0 * kEps * e * input) << d << " " << r;
+        auto term = [&](const Eigen::VectorXd& l, double variance, double& input) {
+          double r = 0.0;
+          input = 0.0;
+          for (int k = 0; k < d; ++k)
+          {
+            const double u = (A(i, k) - B(j, k)) / l(k);
+            r += u * u;
+            input += std::abs(u) * (std::abs(A(i, k)) + std::abs(B(j, k))) / l(k);
+          }
+          return variance * std::exp(-0.5 * r);
+        };
+        double in1 = 0.0, in2 = 0.0;
+        const double e1 = term(l1, 1.7, in1), e2 = term(l2, 0.6, in2);
+        // kTiny: the exp clamps its argument at -708, so an underflowing term is ~1e-308 instead of 0.
+        constexpr double kTiny = 1e-300;
+        EXPECT_NEAR(one(i, j), e1, 4.0 * kEps * e1 + 2.0 * kEps * e1 * in1 + kTiny) << d;
+        EXPECT_NEAR(two(i, j), e1 + e2, 4.0 * kEps * (e1 + e2) + 2.0 * kEps * (e1 * in1 + e2 * in2) + kTiny) << d;
       }
     }
   }
+  Eigen::MatrixXd out;
+  EXPECT_FALSE(seCross(Eigen::MatrixXd(3, 2), Eigen::MatrixXd(4, 2), {{Eigen::VectorXd::Ones(3), 1.0}}, out))
+      << "lengthscales of the wrong dimension";
 }
