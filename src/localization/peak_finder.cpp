@@ -242,17 +242,7 @@ std::vector<JammerEstimate> PeakFinder::find(const Eigen::VectorXd& mean, const 
     return probabilityAbove(mean[k], std::sqrt(std::max(variance[k], 0.0)), std::max(P.saddle_dbm[c], floor_level));
   };
 
-  // The first estimate: the paper's (best reading, mean argmax, the global credible region).
-  JammerEstimate top;
-  top.boe = cellEstimate(readings[best].cell);
-  top.sme = cellEstimate(F_.cell(static_cast<std::size_t>(P.peak[0])));
-  top.peak_dbm = readings[best].rss_dbm;
-  top.prominence_db = P.prominence_db[0];
-  top.region_radius_m = credibleRegion(F_, g_, mean, variance, region_beta, top.sme.x, top.sme.y).radius_m;
-  top.confidence = confidence(0);
-  out.push_back(top);
-
-  // The best reading of every other candidate's basin.
+  // The best reading of every candidate's basin.
   std::vector<int> basin_best(P.peak.size(), -1);
   for (std::size_t r = 0; r < readings.size(); ++r)
   {
@@ -260,12 +250,32 @@ std::vector<JammerEstimate> PeakFinder::find(const Eigen::VectorXd& mean, const 
     if (k < 0 || !std::isfinite(readings[r].rss_dbm))
       continue;
     const int c = P.basin[static_cast<std::size_t>(k)];
-    if (c > 0 && (basin_best[c] < 0 || readings[r].rss_dbm > readings[basin_best[c]].rss_dbm))
+    if (c >= 0 && (basin_best[c] < 0 || readings[r].rss_dbm > readings[basin_best[c]].rss_dbm))
       basin_best[c] = static_cast<int>(r);
   }
+  // The first estimate: the best reading (the BOE) with the peak of its own basin. That is the paper's estimate
+  // (mean argmax, global credible region) when the best reading lies in the global maximum's basin; when it does
+  // not, pairing it with the argmax would join two jammers into one estimate and hide the argmax's jammer.
+  const int best_cell = F_.indexOf(readings[best].cell);
+  std::size_t first = 0;
+  if (best_cell >= 0 && P.basin[static_cast<std::size_t>(best_cell)] >= 0)
+    first = static_cast<std::size_t>(P.basin[static_cast<std::size_t>(best_cell)]);
+  JammerEstimate top;
+  top.boe = cellEstimate(readings[best].cell);
+  top.sme = cellEstimate(F_.cell(static_cast<std::size_t>(P.peak[first])));
+  top.peak_dbm = readings[best].rss_dbm;
+  top.prominence_db = P.prominence_db[first];
+  top.region_radius_m =
+      first == 0 ? credibleRegion(F_, g_, mean, variance, region_beta, top.sme.x, top.sme.y).radius_m
+                 : credibleRegion(F_, g_, mean, variance, region_beta, top.sme.x, top.sme.y, &P.basin,
+                                  static_cast<int>(first))
+                       .radius_m;
+  top.confidence = confidence(first);
+  out.push_back(top);
+
   std::vector<std::size_t> others;
-  for (std::size_t c = 1; c < P.peak.size(); ++c)
-    if (basin_best[c] >= 0 && basin_best[c] != best)  // the best reading is the first estimate's
+  for (std::size_t c = 0; c < P.peak.size(); ++c)
+    if (c != first && basin_best[c] >= 0 && basin_best[c] != best)  // the best reading is the first estimate's
       others.push_back(c);
   std::stable_sort(others.begin(), others.end(), [&](std::size_t a, std::size_t b) {
     return readings[basin_best[a]].rss_dbm > readings[basin_best[b]].rss_dbm;

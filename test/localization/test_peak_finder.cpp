@@ -144,6 +144,30 @@ TEST(PeakFinder, TwoSourcesGiveTwoEstimates)
   EXPECT_EQ(PeakFinder(w.F, w.g, one, kFloor).find(f, uniformVariance(w, 1.0), readings, 2.0).size(), 1u);
 }
 
+TEST(PeakFinder, ABestReadingOutsideTheArgmaxBasinKeepsBothJammers)
+{
+  // The model smooths source a's peak below source b's although a's reading is the best one: the first estimate
+  // pairs that reading with its own basin's peak, and b (the mean's argmax) is the second, not hidden behind it.
+  const OpenGrid w(60, 30);
+  const Eigen::VectorXd f = field(w, {{21.0, 31.0, -10.0}, {101.0, 31.0, -12.0}});
+  const int a = w.at(21.0, 31.0), b = w.at(101.0, 31.0);
+  Eigen::VectorXd mean = f;
+  mean[a] = f[b] - 1.0;  // still a's basin peak: its neighbours are lower
+  ASSERT_EQ(meanArgmax(mean), b);
+  const std::vector<PeakReading> readings = readingsOf(w, f, 97, {a, b});
+  const PeakFinder finder(w.F, w.g, PeakParams(), kFloor);
+  const std::vector<JammerEstimate> e = finder.find(mean, uniformVariance(w, 1.0), readings, 2.0);
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_EQ(w.F.indexOf(e[0].boe.cell), a);
+  EXPECT_EQ(w.F.indexOf(e[0].sme.cell), a);
+  EXPECT_DOUBLE_EQ(e[0].peak_dbm, f[a]);
+  EXPECT_EQ(w.F.indexOf(e[1].boe.cell), b);
+  EXPECT_EQ(w.F.indexOf(e[1].sme.cell), b);
+  // Each region is its own basin's: neither reaches the other source 80 m away.
+  EXPECT_LT(e[0].region_radius_m, 40.0);
+  EXPECT_LT(e[1].region_radius_m, 40.0);
+}
+
 TEST(PeakFinder, AMultipathLobeOfOneSourceIsNotASecondJammer)
 {
   // One source and a lobe 30 m away: a local bump 10 dB above the source's free-space field there, with a dip

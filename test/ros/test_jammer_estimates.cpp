@@ -136,7 +136,7 @@ TEST(JammerEstimates, BothJammersArePublished)
   }
   for (const Source& s : sources)
     EXPECT_TRUE(near(boes, s.x, s.y, 3.0)) << "no estimate within 3 m of the jammer at (" << s.x << ", " << s.y << ")";
-  EXPECT_DOUBLE_EQ(e->jammers.front().boe.x, e->boe.x);  // the first is the single estimate
+  EXPECT_DOUBLE_EQ(e->jammers.front().boe.x, e->boe.x);  // the first has the single estimate's BOE
   EXPECT_DOUBLE_EQ(e->jammers.front().boe.y, e->boe.y);
   EXPECT_EQ(status.get()->jammers, 2u);
 

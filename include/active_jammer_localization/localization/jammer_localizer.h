@@ -58,7 +58,8 @@ struct Estimates
   double max_sigma_region_db = std::numeric_limits<double>::quiet_NaN();  //!< largest sigma in the region [dB]
   bool stop = false;  //!< the stop rule holds (LocalizerParams::stop_*)
   /** @brief Every jammer the model shows, 0..max_jammers (PeakFinder): none when every reading is at the floor;
-   *         else the first is the estimate above (boe, sme, region_radius_m), then the others, strongest first. */
+   *         else the first has the boe above (its sme and region are those of the best reading's basin: the ones
+   *         above when that basin holds the mean's argmax), then the others, strongest first. */
   std::vector<JammerEstimate> jammers;
 };
 

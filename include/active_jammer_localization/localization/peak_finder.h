@@ -67,8 +67,9 @@ CredibleRegion credibleRegion(const world::FeasibleSet& F, const world::GridGeom
  * 1. Peaks of the mean over F (8-neighbours, no corner cutting) by flooding from the top: a peak's prominence is
  *    its height over the highest saddle that joins it to a higher peak; a peak with prominence >= peak_prominence_db
  *    (and the global maximum) is a candidate, every F cell belongs to the basin of one candidate.
- * 2. The first estimate is the paper's single one: the best reading so far (BOE) and the mean's argmax (SME). When
- *    that reading is below floor + peak_floor_margin_db, every reading is at the floor: no estimate at all.
+ * 2. The first estimate is the best reading so far (BOE) with the peak of its basin (SME) and that basin's region:
+ *    the paper's single estimate (mean argmax, global region) when the reading lies in the global maximum's basin.
+ *    When that reading is below floor + peak_floor_margin_db, every reading is at the floor: no estimate at all.
  * 3. Every other candidate, strongest best reading first: its best reading (in its basin) must be above floor +
  *    margin and above every stronger estimate's free-space envelope + lobe_margin_db (else it is a lobe of it), up to
  *    max_jammers estimates.
