@@ -383,6 +383,9 @@ int JammerLocalizer::unreadNeighbour(const world::Cell& c) const
 
 bool JammerLocalizer::searchFurther(AcquireResult& out)
 {
+  int& kept_target = robots_[static_cast<std::size_t>(active_)].search_target;
+  const int previous_target = kept_target;
+  kept_target = -1;  // set again below only when the unexplained UCB plans this step
   const std::vector<JammerEstimate>& jammers = estimates_.jammers;
   if (jammers.empty() || !peakFinished(jammers.front()))
     return false;  // no jammer yet, or the first is not measured out: the usual steps
@@ -443,6 +446,19 @@ bool JammerLocalizer::searchFurther(AcquireResult& out)
     return false;  // nothing left that could hold a reportable jammer: refine what was found
   acquisition_map_ = std::move(unexplained);
   out.search = true;
+  // Keep heading for the last target while it is unread and may still hold a jammer: the map's maximum moves as
+  // each path's readings arrive, and with a budget per iteration chasing every new maximum reaches none.
+  if (unreadCandidate(previous_target) && acquisition_map_[previous_target] > 0.0)
+  {
+    kept_target = previous_target;
+    out.target = F.cell(static_cast<std::size_t>(kept_target));
+  }
+  else
+  {
+    kept_target = meanArgmax(acquisition_map_);  // the strategy's own target on this map
+    if (isCommittedTarget(kept_target))
+      kept_target = -1;  // another robot's: acquire() makes it the least attractive cell
+  }
   return true;
 }
 

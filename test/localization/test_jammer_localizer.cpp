@@ -400,6 +400,39 @@ TEST(JammerLocalizer, SearchReadsTheUnreadNeighboursOfAMeasuredOutPeakFirst)
   EXPECT_FALSE(b.target.has_value());
 }
 
+TEST(JammerLocalizer, SearchKeepsItsTargetUntilItIsRead)
+{
+  // With a budget per iteration the unexplained UCB's maximum moves as readings arrive; the search keeps heading
+  // for the target it planned to while that target is unread and may still hold a jammer.
+  const world::WorldModel& w = tinyWorld();
+  const world::FeasibleSet& F = w.feasibleSet();
+  const int peak = static_cast<int>(F.size()) / 3;
+  LocalizerParams p = bestProfile();
+  p.search_jammers = true;
+  p.lobe_margin_db = 10.0;  // as in SearchLeavesAMeasuredOutPeakForWhereAJammerCanStillBe
+  JammerLocalizer loc(w, p, F.cell(peak));
+  measureOutPeak(loc, w, peak, p.local_radius_m + 4.0);
+  ASSERT_TRUE(loc.update());
+  const AcquireResult a = loc.acquire();
+  ASSERT_TRUE(a.search);
+  ASSERT_FALSE(a.target.has_value());  // the first search plan: the strategy's own target, the map's maximum
+  const int top = meanArgmax(loc.acquisitionMap());
+  ASSERT_GE(top, 0);
+  // Readings that do not reach it (the path's first cells, here at the peak): the same target, now explicit.
+  loc.addReading(at(w, peak, -45.0));
+  ASSERT_TRUE(loc.update());
+  const AcquireResult b = loc.acquire();
+  EXPECT_TRUE(b.search);
+  ASSERT_TRUE(b.target.has_value());
+  EXPECT_EQ(*b.target, F.cell(static_cast<std::size_t>(top)));
+  // Read (at the floor): the search plans on the map again.
+  loc.addReading(at(w, top, -110.0));
+  ASSERT_TRUE(loc.update());
+  const AcquireResult c = loc.acquire();
+  EXPECT_TRUE(c.search);
+  EXPECT_FALSE(c.target.has_value());
+}
+
 TEST(JammerLocalizer, SearchHasNothingToDoWithoutAJammer)
 {
   const world::WorldModel& w = tinyWorld();

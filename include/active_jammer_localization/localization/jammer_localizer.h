@@ -210,6 +210,8 @@ private:
     int local_failures = 0;
     bool last_plan_local = false;
     double last_plan_best_y = -std::numeric_limits<double>::infinity();
+    // F index of the target of the last plan on the unexplained UCB (searchFurther), -1 none.
+    int search_target = -1;
   };
   const Robot& robotAt(int robot) const;
   /** @brief F index of the robot of the running acquire() / plan(). */
@@ -242,7 +244,8 @@ private:
   int unreadNeighbour(const world::Cell& c) const;
   /** @brief The search for further jammers (LocalizerParams::search_jammers; docs/LOCALIZATION.md): once the first
    *         estimate is finished, refine a newer unfinished one, else replace the acquisition map by the
-   *         unexplained UCB. @return false when it has nothing to do (the usual steps apply). */
+   *         unexplained UCB (and keep the robot's last target on it while that is unread and unexplained).
+   *         @return false when it has nothing to do (the usual steps apply). */
   bool searchFurther(AcquireResult& out);
   Estimate cellEstimate(const world::Cell& c) const;
 
