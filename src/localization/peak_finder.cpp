@@ -265,11 +265,10 @@ std::vector<JammerEstimate> PeakFinder::find(const Eigen::VectorXd& mean, const 
   top.sme = cellEstimate(F_.cell(static_cast<std::size_t>(P.peak[first])));
   top.peak_dbm = readings[best].rss_dbm;
   top.prominence_db = P.prominence_db[first];
-  top.region_radius_m =
-      first == 0 ? credibleRegion(F_, g_, mean, variance, region_beta, top.sme.x, top.sme.y).radius_m
-                 : credibleRegion(F_, g_, mean, variance, region_beta, top.sme.x, top.sme.y, &P.basin,
-                                  static_cast<int>(first))
-                       .radius_m;
+  // Candidate 0 is the global maximum: its region is the global one (no basin restriction).
+  top.region_radius_m = credibleRegion(F_, g_, mean, variance, region_beta, top.sme.x, top.sme.y,
+                                       first == 0 ? nullptr : &P.basin, static_cast<int>(first))
+                            .radius_m;
   top.confidence = confidence(first);
   out.push_back(top);
 

@@ -311,6 +311,18 @@ void measureOutPeak(JammerLocalizer& loc, const world::WorldModel& w, int peak, 
       loc.addReading(at(w, static_cast<int>(k), -45.0 - 20.0 * std::log10(std::max(d, 1.0))));
   }
 }
+
+/** @brief The search tests' set-up: the best profile with the search on. */
+LocalizerParams searchParams()
+{
+  LocalizerParams p = bestProfile();
+  p.search_jammers = true;
+  p.lobe_margin_db = 10.0;  // the unmeasured far cells stay unexplained on this small map
+  return p;
+}
+
+/** @brief The search tests' jammer: an F index a third of the way into F, away from the map's edges. */
+int searchPeak(const world::FeasibleSet& F) { return static_cast<int>(F.size()) / 3; }
 }  // namespace
 
 TEST(JammerLocalizer, SearchLeavesAMeasuredOutPeakForWhereAJammerCanStillBe)
@@ -318,11 +330,9 @@ TEST(JammerLocalizer, SearchLeavesAMeasuredOutPeakForWhereAJammerCanStillBe)
   const world::WorldModel& w = tinyWorld();
   const world::FeasibleSet& F = w.feasibleSet();
   const world::GridGeometry& g = w.geometry();
-  const int peak = static_cast<int>(F.size()) / 3;
+  const int peak = searchPeak(F);
   const world::Cell pc = F.cell(peak);
-  LocalizerParams p = bestProfile();
-  p.search_jammers = true;
-  p.lobe_margin_db = 10.0;  // the unmeasured far cells stay unexplained on this small map
+  const LocalizerParams p = searchParams();
   auto measuredOut = [&](const LocalizerParams& params) {
     auto loc = std::make_unique<JammerLocalizer>(w, params, pc);
     measureOutPeak(*loc, w, peak, params.local_radius_m + 4.0);
@@ -372,11 +382,9 @@ TEST(JammerLocalizer, SearchReadsTheUnreadNeighboursOfAMeasuredOutPeakFirst)
   // a UCB below that reading: the search reads it before it leaves the peak.
   const world::WorldModel& w = tinyWorld();
   const world::FeasibleSet& F = w.feasibleSet();
-  const int peak = static_cast<int>(F.size()) / 3;
+  const int peak = searchPeak(F);
   const world::Cell pc = F.cell(peak);
-  LocalizerParams p = bestProfile();
-  p.search_jammers = true;
-  p.lobe_margin_db = 10.0;  // as in SearchLeavesAMeasuredOutPeakForWhereAJammerCanStillBe
+  const LocalizerParams p = searchParams();
   int gap = -1;  // a diagonal neighbour of the peak, left unread
   for (int di : {-1, 1})
     for (int dj : {-1, 1})
@@ -406,10 +414,8 @@ TEST(JammerLocalizer, SearchKeepsItsTargetUntilItIsRead)
   // for the target it planned to while that target is unread and may still hold a jammer.
   const world::WorldModel& w = tinyWorld();
   const world::FeasibleSet& F = w.feasibleSet();
-  const int peak = static_cast<int>(F.size()) / 3;
-  LocalizerParams p = bestProfile();
-  p.search_jammers = true;
-  p.lobe_margin_db = 10.0;  // as in SearchLeavesAMeasuredOutPeakForWhereAJammerCanStillBe
+  const int peak = searchPeak(F);
+  const LocalizerParams p = searchParams();
   JammerLocalizer loc(w, p, F.cell(peak));
   measureOutPeak(loc, w, peak, p.local_radius_m + 4.0);
   ASSERT_TRUE(loc.update());
