@@ -204,7 +204,13 @@ cli::CommandLine commandLine()
        }),
        described("reference distance of the free-space envelope [m]", &LP::lobe_ref_distance_m).c_str())
       ("search-jammers", po::value<cli::OnOff>()->value_name("on|off"),
-       described("keep searching for further jammers once the first is measured out", &LP::search_jammers).c_str());
+       described("keep searching for further jammers once the first is measured out", &LP::search_jammers).c_str())
+      ("search-evidence", po::value<double>()->value_name("DB")->notifier([](const double& v) {
+         if (!std::isfinite(v))
+           throw cli::UsageError("--search-evidence must be finite dB (got " + cli::valueText(v) + ")");
+       }),
+       described("the search goes first where the mean comes within this far of the floor and lobe tests [dB]",
+                 &LP::search_evidence_db).c_str());
 
   const Sensing sensing;
   cl.group("Sensing and receiver noise").add_options()
@@ -386,6 +392,7 @@ EvalOptions parseEvalArgs(const std::vector<std::string>& args)
   override(vm, "lobe-margin", p.lobe_margin_db);
   override(vm, "lobe-ref-distance", p.lobe_ref_distance_m);
   overrideSwitch(vm, "search-jammers", p.search_jammers);
+  override(vm, "search-evidence", p.search_evidence_db);
   Sensing& s = o.sensing;
   s.mode = sensingModeFromString(vm["sensing"].as<std::string>());
   override(vm, "reading-spacing", s.reading_spacing_m);

@@ -383,9 +383,12 @@ int JammerLocalizer::unreadNeighbour(const world::Cell& c) const
 
 bool JammerLocalizer::searchFurther(AcquireResult& out)
 {
-  int& kept_target = robots_[static_cast<std::size_t>(active_)].search_target;
+  Robot& me = robots_[static_cast<std::size_t>(active_)];
+  int& kept_target = me.search_target;
   const int previous_target = kept_target;
+  const bool previous_evidence = me.search_target_evidence;
   kept_target = -1;  // set again below only when the unexplained UCB plans this step
+  me.search_target_evidence = false;
   const std::vector<JammerEstimate>& jammers = estimates_.jammers;
   if (jammers.empty() || !peakFinished(jammers.front()))
     return false;  // no jammer yet, or the first is not measured out: the usual steps
@@ -431,6 +434,7 @@ bool JammerLocalizer::searchFurther(AcquireResult& out)
   const double floor_level = peak_finder_.floorLevel();
   Eigen::VectorXd unexplained(mean.size());
   double best = -std::numeric_limits<double>::infinity();
+  int evidence = -1;  // the best unread cell whose mean alone comes within search_evidence_db of the tests
   for (Eigen::Index k = 0; k < mean.size(); ++k)
   {
     const world::Cell& c = F.cell(static_cast<std::size_t>(k));
@@ -441,16 +445,29 @@ bool JammerLocalizer::searchFurther(AcquireResult& out)
     if (!std::isfinite(unexplained[k]))
       unexplained[k] = -std::numeric_limits<double>::max();
     best = std::max(best, unexplained[k]);
+    if (unexplained[k] > 0.0 && mean[k] >= explained - params_.search_evidence_db &&
+        unreadCandidate(static_cast<int>(k)) && (evidence < 0 || unexplained[k] > unexplained[evidence]))
+      evidence = static_cast<int>(k);
   }
   if (!(best > 0.0))
     return false;  // nothing left that could hold a reportable jammer: refine what was found
   acquisition_map_ = std::move(unexplained);
   out.search = true;
   // Keep heading for the last target while it is unread and may still hold a jammer: the map's maximum moves as
-  // each path's readings arrive, and with a budget per iteration chasing every new maximum reaches none.
-  if (unreadCandidate(previous_target) && acquisition_map_[previous_target] > 0.0)
+  // each path's readings arrive, and with a budget per iteration chasing every new maximum reaches none. A bump
+  // the readings show comes first: the model smooths a jammer's sharp peak, so the readings near a second one
+  // stay below the list's tests until one is taken at it, while far optimism is the variance alone.
+  if (unreadCandidate(previous_target) && acquisition_map_[previous_target] > 0.0 &&
+      (evidence < 0 || previous_evidence))
   {
     kept_target = previous_target;
+    me.search_target_evidence = previous_evidence;
+    out.target = F.cell(static_cast<std::size_t>(kept_target));
+  }
+  else if (evidence >= 0)
+  {
+    kept_target = evidence;
+    me.search_target_evidence = true;
     out.target = F.cell(static_cast<std::size_t>(kept_target));
   }
   else

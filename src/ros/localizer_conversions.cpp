@@ -87,6 +87,7 @@ void loadLocalizerParams(const ParamReader& r, localization::LocalizerParams& p)
   r.override("stop_region", p.stop_region_m);
   p.max_jammers = r.get<int>("max_jammers");
   r.override("search_jammers", p.search_jammers);
+  p.search_evidence_db = r.get<double>("search_evidence");
   p.team_hallucinations = r.get<int>("team_hallucinations");
   localization::validate(p);
 }

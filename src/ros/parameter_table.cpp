@@ -265,6 +265,11 @@ std::vector<ParamSpec> buildTable()
       Spec("search_jammers", kGpMapper, kBool,
            "Keep searching for further jammers once the first estimate is measured out (docs/LOCALIZATION.md)")
           .profile(true),
+      Spec("search_evidence", kGpMapper, kDouble,
+           "The search goes first to the best unread cell within local_radius of a reading that comes within this "
+           "far of the floor and lobe tests, a bump the readings show (docs/LOCALIZATION.md); far below 0: off")
+          .def(5.0)
+          .unit("dB"),
       Spec("robots", kGpMapper, kString,
            "A team sharing this model: robot names (YAML list, or one comma-separated string); each robot's pose is "
            "<name>/<robot_frame>, its acquisition map and target go to <name>/acquisition_raw for its own "

@@ -103,6 +103,10 @@ TEST(EvalCommandLine, SeveralJammersSettings)
   EXPECT_THROW(parseEvalArgs({"--scenario", "x", "--out", "o", "--max-jammers", "0"}), cli::UsageError);
   EXPECT_THROW(parseEvalArgs({"--scenario", "x", "--out", "o", "--lobe-ref-distance", "0"}), cli::UsageError);
   EXPECT_THROW(parseEvalArgs({"--scenario", "x", "--out", "o", "--lobe-margin", "inf"}), cli::UsageError);
+  EXPECT_DOUBLE_EQ(d.params.search_evidence_db, 5.0);
+  EXPECT_DOUBLE_EQ(parseEvalArgs({"--scenario", "x", "--out", "o", "--search-evidence", "-1000"}).params.search_evidence_db,
+                   -1000.0);
+  EXPECT_THROW(parseEvalArgs({"--scenario", "x", "--out", "o", "--search-evidence", "nan"}), cli::UsageError);
 }
 
 TEST(EvalCommandLine, SweepAndMerge)
@@ -226,7 +230,8 @@ TEST(EvalCommandLine, HelpListsEveryFlagWithItsDefault)
                            "--connectivity", "--sensing", "--reading-spacing", "--noise-model", "--noise-sigma",
                            "--noise-rho", "--receiver-offset", "--outlier-rate", "--outlier-gate",
                            "--exact-max-readings", "--inducing-max", "--lml-max-cells", "--max-jammers",
-                           "--peak-prominence", "--peak-floor-margin", "--lobe-margin", "--lobe-ref-distance"})
+                           "--peak-prominence", "--peak-floor-margin", "--lobe-margin", "--lobe-ref-distance",
+                           "--search-jammers", "--search-evidence"})
     EXPECT_NE(help.find(std::string(flag) + " "), std::string::npos) << flag;
   EXPECT_NE(help.find("(=100)"), std::string::npos);  // --trials' default
   EXPECT_NE(help.find("(=aucb,aucb_inf,rm,ris)"), std::string::npos);

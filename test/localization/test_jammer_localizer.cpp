@@ -318,6 +318,9 @@ LocalizerParams searchParams()
   LocalizerParams p = bestProfile();
   p.search_jammers = true;
   p.lobe_margin_db = 10.0;  // the unmeasured far cells stay unexplained on this small map
+  // On this small map the prior mean of the unread cells is near the tests, so they would all count as a bump;
+  // the preference has its own test (SearchGoesFirstToABumpTheReadingsShow).
+  p.search_evidence_db = -1000.0;
   return p;
 }
 
@@ -437,6 +440,100 @@ TEST(JammerLocalizer, SearchKeepsItsTargetUntilItIsRead)
   const AcquireResult c = loc.acquire();
   EXPECT_TRUE(c.search);
   EXPECT_FALSE(c.target.has_value());
+}
+
+TEST(JammerLocalizer, SearchGoesFirstToABumpTheReadingsShow)
+{
+  // Readings around a cell, none at it, lie a little below the lobe test of a measured-out jammer (as near a second
+  // jammer whose sharp peak no reading has hit yet): the search names its target among the unread cells whose mean
+  // itself comes within search_evidence_db of the tests, not the map's maximum.
+  const world::WorldModel& w = tinyWorld();
+  const world::FeasibleSet& F = w.feasibleSet();
+  const world::GridGeometry& g = w.geometry();
+  const int peak = searchPeak(F);
+  const world::Cell pc = F.cell(peak);
+  LocalizerParams p = searchParams();
+  p.search_evidence_db = LocalizerParams().search_evidence_db;
+  auto distance = [&](const world::Cell& a, const world::Cell& b) {
+    return std::hypot(a.i - b.i, a.j - b.j) * g.resolution;
+  };
+  // The floor and lobe tests of the measured-out jammer (its best reading -45 dBm at the peak).
+  auto tests = [&](const world::Cell& c) {
+    const double r0 = p.lobe_ref_distance_m;
+    return std::max(-110.0 + p.peak_floor_margin_db,
+                    -45.0 - 20.0 * std::log10(std::max(distance(c, pc), r0) / r0) + p.lobe_margin_db);
+  };
+  // The bump's cell: ~28 m from the peak, its 8 neighbours in F.
+  int bump = -1;
+  for (std::size_t k = 0; k < F.size() && bump < 0; ++k)
+  {
+    const world::Cell c = F.cell(k);
+    if (std::abs(distance(c, pc) - 28.0) > 1.0)
+      continue;
+    bool inner = true;
+    for (int di = -1; di <= 1; ++di)
+      for (int dj = -1; dj <= 1; ++dj)
+        inner = inner && F.indexOf(world::Cell{c.i + di, c.j + dj}) >= 0;
+    if (inner)
+      bump = static_cast<int>(k);
+  }
+  ASSERT_GE(bump, 0);
+  const world::Cell bc = F.cell(static_cast<std::size_t>(bump));
+  std::vector<bool> read(F.size(), false);
+  auto setUp = [&](const LocalizerParams& params) {
+    auto loc = std::make_unique<JammerLocalizer>(w, params, pc);
+    measureOutPeak(*loc, w, peak, params.local_radius_m + 4.0);
+    for (std::size_t k = 0; k < F.size(); ++k)
+      read[k] = read[k] || distance(F.cell(k), pc) <= params.local_radius_m + 4.0;
+    for (int di = -1; di <= 1; ++di)
+      for (int dj = -1; dj <= 1; ++dj)
+        if (di != 0 || dj != 0)
+        {
+          const int k = F.indexOf(world::Cell{bc.i + di, bc.j + dj});
+          loc->addReading(at(w, k, tests(bc) - 2.0));
+          read[static_cast<std::size_t>(k)] = true;
+        }
+    // Floor readings on every other cell around the peak's disc, away from the bump: the prior mean of the unread
+    // cells drops below the tests, as on a city map, where most readings are near the floor.
+    for (std::size_t k = 0; k < F.size(); ++k)
+    {
+      const world::Cell c = F.cell(k);
+      const double d = distance(c, pc);
+      if ((c.i + c.j) % 2 == 0 && d > params.local_radius_m + 4.0 && d < 50.0 &&
+          distance(c, bc) > 2.0 * params.local_radius_m)
+      {
+        loc->addReading(at(w, static_cast<int>(k), -110.0));
+        read[k] = true;
+      }
+    }
+    EXPECT_TRUE(loc->update());
+    return loc;
+  };
+  auto with = setUp(p);
+  ASSERT_EQ(with->estimates().jammers.size(), 1u);  // the bump's readings are below the lobe test
+  const AcquireResult a = with->acquire();
+  EXPECT_TRUE(a.search);
+  ASSERT_TRUE(a.target.has_value());
+  // The target: the unread cell of largest unexplained UCB among those whose mean comes near the tests.
+  const Eigen::VectorXd& mean = with->posteriorMean();
+  const Eigen::VectorXd& u = with->acquisitionMap();
+  int expected = -1;
+  for (std::size_t k = 0; k < F.size(); ++k)
+    if (!read[k] && u[k] > 0.0 && mean[k] >= tests(F.cell(k)) - p.search_evidence_db &&
+        (expected < 0 || u[k] > u[expected]))
+      expected = static_cast<int>(k);
+  ASSERT_GE(expected, 0);
+  EXPECT_EQ(*a.target, F.cell(static_cast<std::size_t>(expected)));
+  // The map's maximum is elsewhere, on a cell whose optimism is its variance (its mean far below the tests).
+  const int top = meanArgmax(u);
+  ASSERT_GE(top, 0);
+  EXPECT_NE(top, expected);
+  EXPECT_LT(mean[top], tests(F.cell(static_cast<std::size_t>(top))) - p.search_evidence_db);
+  // Without the preference the strategy plans to that maximum.
+  p.search_evidence_db = -1000.0;
+  const AcquireResult b = setUp(p)->acquire();
+  EXPECT_TRUE(b.search);
+  EXPECT_FALSE(b.target.has_value());
 }
 
 TEST(JammerLocalizer, SearchHasNothingToDoWithoutAJammer)

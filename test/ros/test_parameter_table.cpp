@@ -153,6 +153,8 @@ TEST(ParameterTable, DefaultsAreTheCoreDefaults)
   EXPECT_EQ(std::get<double>(defaultOf("stop_region", gp)), best.stop_region_m);
   EXPECT_EQ(std::get<int>(defaultOf("max_jammers", gp)), best.max_jammers);
   EXPECT_EQ(paper.max_jammers, best.max_jammers);
+  EXPECT_EQ(std::get<double>(defaultOf("search_evidence", gp)), best.search_evidence_db);
+  EXPECT_EQ(paper.search_evidence_db, best.search_evidence_db);
   for (const auto& p : {best, paper})
   {
     EXPECT_EQ(std::get<std::string>(defaultOf("acquisition", gp)), p.acquisition);

@@ -210,8 +210,10 @@ private:
     int local_failures = 0;
     bool last_plan_local = false;
     double last_plan_best_y = -std::numeric_limits<double>::infinity();
-    // F index of the target of the last plan on the unexplained UCB (searchFurther), -1 none.
+    // F index of the target of the last plan on the unexplained UCB (searchFurther), -1 none; whether the mean
+    // itself came within search_evidence_db of the tests there (a bump the readings show).
     int search_target = -1;
+    bool search_target_evidence = false;
   };
   const Robot& robotAt(int robot) const;
   /** @brief F index of the robot of the running acquire() / plan(). */

@@ -106,6 +106,11 @@ struct LocalizerParams : gp::RefitParams, gp::ModelBounds, PeakParams
    *         would report can still be there) and the list has fewer than max_jammers (docs/LOCALIZATION.md,
    *         "Searching for further jammers"). Acquisition strategies only. [false] */
   bool search_jammers = false;
+  /** @brief The search heads first for the unread cell of largest unexplained UCB among those where the posterior
+   *         mean itself comes within this many dB of those tests (a bump the readings show: a jammer near them, not
+   *         yet at them); elsewhere the unexplained UCB is mostly variance. Finite; far below 0 (e.g. -1000) turns
+   *         the preference off (docs/RESULTS.md, "A bump the readings show"). [5] */
+  double search_evidence_db = 5.0;
 
   // --- Teams (ours; JammerLocalizer::commit()) ---
   /** @brief Hallucinated readings per committed robot: at most this many of its reading cells, evenly spread along
