@@ -133,8 +133,8 @@ max_jammers: 4
 # Keep searching for further jammers once the first estimate is measured out (docs/LOCALIZATION.md). Default: the
 # profile's (best: true).
 # search_jammers: true
-# The search goes first to the best unread cell within local_radius of a reading that comes within this far of the floor
-# and lobe tests, a bump the readings show (docs/LOCALIZATION.md); far below 0: off [dB]. Default 5.0.
+# The search goes first to the unread cell of largest unexplained UCB among those whose posterior mean comes within this
+# far of the floor and lobe tests, a bump the readings show (docs/LOCALIZATION.md); far below 0: off [dB]. Default 5.0.
 search_evidence: 5.0
 # A team sharing this model: robot names (YAML list, or one comma-separated string); each robot's pose is
 # <name>/<robot_frame>, its acquisition map and target go to <name>/acquisition_raw for its own aucb_planner

@@ -266,8 +266,9 @@ std::vector<ParamSpec> buildTable()
            "Keep searching for further jammers once the first estimate is measured out (docs/LOCALIZATION.md)")
           .profile(true),
       Spec("search_evidence", kGpMapper, kDouble,
-           "The search goes first to the best unread cell within local_radius of a reading that comes within this "
-           "far of the floor and lobe tests, a bump the readings show (docs/LOCALIZATION.md); far below 0: off")
+           "The search goes first to the unread cell of largest unexplained UCB among those whose posterior mean "
+           "comes within this far of the floor and lobe tests, a bump the readings show (docs/LOCALIZATION.md); "
+           "far below 0: off")
           .def(5.0)
           .unit("dB"),
       Spec("robots", kGpMapper, kString,
