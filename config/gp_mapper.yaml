@@ -136,6 +136,9 @@ max_jammers: 4
 # The search goes first to the unread cell of largest unexplained UCB among those whose posterior mean comes within this
 # far of the floor and lobe tests, a bump the readings show (docs/LOCALIZATION.md); far below 0: off [dB]. Default 5.0.
 search_evidence: 5.0
+# Give that preference up after this many search plans on such cells that brought neither a new best reading nor a new
+# estimate, until one comes (0 = never). Range: >= 0. Default 25.
+search_evidence_patience: 25
 # A team sharing this model: robot names (YAML list, or one comma-separated string); each robot's pose is
 # <name>/<robot_frame>, its acquisition map and target go to <name>/acquisition_raw for its own aucb_planner
 # (docs/ROS.md "Teams"); absent = one robot at robot_frame.

@@ -210,7 +210,10 @@ cli::CommandLine commandLine()
            throw cli::UsageError("--search-evidence must be finite dB (got " + cli::valueText(v) + ")");
        }),
        described("the search goes first where the mean comes within this far of the floor and lobe tests [dB]",
-                 &LP::search_evidence_db).c_str());
+                 &LP::search_evidence_db).c_str())
+      ("search-evidence-patience", po::value<int>()->value_name("K")->notifier(cli::atLeast("--search-evidence-patience", 0)),
+       described("give that preference up after K such plans without a new best reading or estimate (0 = never)",
+                 &LP::search_evidence_patience).c_str());
 
   const Sensing sensing;
   cl.group("Sensing and receiver noise").add_options()
@@ -393,6 +396,7 @@ EvalOptions parseEvalArgs(const std::vector<std::string>& args)
   override(vm, "lobe-ref-distance", p.lobe_ref_distance_m);
   overrideSwitch(vm, "search-jammers", p.search_jammers);
   override(vm, "search-evidence", p.search_evidence_db);
+  override(vm, "search-evidence-patience", p.search_evidence_patience);
   Sensing& s = o.sensing;
   s.mode = sensingModeFromString(vm["sensing"].as<std::string>());
   override(vm, "reading-spacing", s.reading_spacing_m);

@@ -386,6 +386,8 @@ bool JammerLocalizer::searchFurther(AcquireResult& out)
   Robot& me = robots_[static_cast<std::size_t>(active_)];
   int& kept_target = me.search_target;
   const int previous_target = kept_target;
+  const bool evidence_allowed =
+      params_.search_evidence_patience == 0 || me.evidence_plans < params_.search_evidence_patience;
   const bool previous_evidence = me.search_target_evidence;
   kept_target = -1;  // set again below only when the unexplained UCB plans this step
   me.search_target_evidence = false;
@@ -445,7 +447,7 @@ bool JammerLocalizer::searchFurther(AcquireResult& out)
     if (!std::isfinite(unexplained[k]))
       unexplained[k] = -std::numeric_limits<double>::max();
     best = std::max(best, unexplained[k]);
-    if (unexplained[k] > 0.0 && mean[k] >= explained - params_.search_evidence_db &&
+    if (evidence_allowed && unexplained[k] > 0.0 && mean[k] >= explained - params_.search_evidence_db &&
         unreadCandidate(static_cast<int>(k)) && (evidence < 0 || unexplained[k] > unexplained[evidence]))
       evidence = static_cast<int>(k);
   }
@@ -456,9 +458,10 @@ bool JammerLocalizer::searchFurther(AcquireResult& out)
   // Keep heading for the last target while it is unread and may still hold a jammer: the map's maximum moves as
   // each path's readings arrive, and with a budget per iteration chasing every new maximum reaches none. A bump
   // the readings show comes first: the model smooths a jammer's sharp peak, so the readings near a second one
-  // stay below the list's tests until one is taken at it, while far optimism is the variance alone.
+  // stay below the list's tests until one is taken at it, while far optimism is the variance alone. Bumps that
+  // gave neither a new best reading nor an estimate for search_evidence_patience plans give way to u's maximum.
   if (unreadCandidate(previous_target) && acquisition_map_[previous_target] > 0.0 &&
-      (evidence < 0 || previous_evidence))
+      (previous_evidence ? evidence_allowed : evidence < 0))
   {
     kept_target = previous_target;
     me.search_target_evidence = previous_evidence;
@@ -476,6 +479,8 @@ bool JammerLocalizer::searchFurther(AcquireResult& out)
     if (isCommittedTarget(kept_target))
       kept_target = -1;  // another robot's: acquire() makes it the least attractive cell
   }
+  if (me.search_target_evidence)
+    ++me.evidence_plans;
   return true;
 }
 
@@ -494,7 +499,11 @@ AcquireResult JammerLocalizer::acquire(int robot)
     me.local_failures = 0;
   else if (me.last_plan_local)
     ++me.local_failures;
+  // The search's bump patience: a new best reading or a change of the list re-arms it (searchFurther counts).
+  if (best_y > me.last_plan_best_y || estimates_.jammers.size() != me.last_plan_jammers)
+    me.evidence_plans = 0;
   me.last_plan_best_y = best_y;
+  me.last_plan_jammers = estimates_.jammers.size();
   if (strategy_->needsAcquisition())
   {
     if (mean.size() != static_cast<Eigen::Index>(F.size()))

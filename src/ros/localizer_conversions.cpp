@@ -88,6 +88,7 @@ void loadLocalizerParams(const ParamReader& r, localization::LocalizerParams& p)
   p.max_jammers = r.get<int>("max_jammers");
   r.override("search_jammers", p.search_jammers);
   p.search_evidence_db = r.get<double>("search_evidence");
+  p.search_evidence_patience = r.get<int>("search_evidence_patience");
   p.team_hallucinations = r.get<int>("team_hallucinations");
   localization::validate(p);
 }

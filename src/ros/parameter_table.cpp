@@ -271,6 +271,11 @@ std::vector<ParamSpec> buildTable()
            "far below 0: off")
           .def(5.0)
           .unit("dB"),
+      Spec("search_evidence_patience", kGpMapper, kInt,
+           "Give that preference up after this many search plans on such cells that brought neither a new best "
+           "reading nor a new estimate, until one comes (0 = never)")
+          .def(25)
+          .atLeast(0),
       Spec("robots", kGpMapper, kString,
            "A team sharing this model: robot names (YAML list, or one comma-separated string); each robot's pose is "
            "<name>/<robot_frame>, its acquisition map and target go to <name>/acquisition_raw for its own "

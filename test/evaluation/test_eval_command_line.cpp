@@ -107,6 +107,12 @@ TEST(EvalCommandLine, SeveralJammersSettings)
   EXPECT_DOUBLE_EQ(parseEvalArgs({"--scenario", "x", "--out", "o", "--search-evidence", "-1000"}).params.search_evidence_db,
                    -1000.0);
   EXPECT_THROW(parseEvalArgs({"--scenario", "x", "--out", "o", "--search-evidence", "nan"}), cli::UsageError);
+  EXPECT_EQ(d.params.search_evidence_patience, localization::LocalizerParams().search_evidence_patience);
+  EXPECT_EQ(parseEvalArgs({"--scenario", "x", "--out", "o", "--search-evidence-patience", "7"})
+                .params.search_evidence_patience,
+            7);
+  EXPECT_THROW(parseEvalArgs({"--scenario", "x", "--out", "o", "--search-evidence-patience", "-1"}),
+               cli::UsageError);
 }
 
 TEST(EvalCommandLine, SweepAndMerge)
@@ -231,7 +237,7 @@ TEST(EvalCommandLine, HelpListsEveryFlagWithItsDefault)
                            "--noise-rho", "--receiver-offset", "--outlier-rate", "--outlier-gate",
                            "--exact-max-readings", "--inducing-max", "--lml-max-cells", "--max-jammers",
                            "--peak-prominence", "--peak-floor-margin", "--lobe-margin", "--lobe-ref-distance",
-                           "--search-jammers", "--search-evidence"})
+                           "--search-jammers", "--search-evidence", "--search-evidence-patience"})
     EXPECT_NE(help.find(std::string(flag) + " "), std::string::npos) << flag;
   EXPECT_NE(help.find("(=100)"), std::string::npos);  // --trials' default
   EXPECT_NE(help.find("(=aucb,aucb_inf,rm,ris)"), std::string::npos);

@@ -442,98 +442,181 @@ TEST(JammerLocalizer, SearchKeepsItsTargetUntilItIsRead)
   EXPECT_FALSE(c.target.has_value());
 }
 
-TEST(JammerLocalizer, SearchGoesFirstToABumpTheReadingsShow)
+namespace
 {
-  // Readings around a cell, none at it, lie a little below the lobe test of a measured-out jammer (as near a second
-  // jammer whose sharp peak no reading has hit yet): the search names its target among the unread cells whose mean
-  // itself comes within search_evidence_db of the tests, not the map's maximum.
-  const world::WorldModel& w = tinyWorld();
-  const world::FeasibleSet& F = w.feasibleSet();
-  const world::GridGeometry& g = w.geometry();
-  const int peak = searchPeak(F);
-  const world::Cell pc = F.cell(peak);
-  LocalizerParams p = searchParams();
-  p.search_evidence_db = LocalizerParams().search_evidence_db;
-  auto distance = [&](const world::Cell& a, const world::Cell& b) {
-    return std::hypot(a.i - b.i, a.j - b.j) * g.resolution;
-  };
-  // The floor and lobe tests of the measured-out jammer (its best reading -45 dBm at the peak).
-  auto tests = [&](const world::Cell& c) {
+/** @brief Readings around a cell, none at it, a little below the lobe test of a measured-out jammer (as near a second
+ *         jammer whose sharp peak no reading has hit yet), and floor readings around the jammer's disc elsewhere. */
+class BumpScene
+{
+public:
+  BumpScene() : w_(tinyWorld()), F_(w_.feasibleSet()), pc_(F_.cell(searchPeak(F_)))
+  {
+    // The bump's cell: ~28 m from the peak, its 8 neighbours in F.
+    for (std::size_t k = 0; k < F_.size() && bump_ < 0; ++k)
+    {
+      const world::Cell c = F_.cell(k);
+      if (std::abs(distance(c, pc_) - 28.0) > 1.0)
+        continue;
+      bool inner = true;
+      for (int di = -1; di <= 1; ++di)
+        for (int dj = -1; dj <= 1; ++dj)
+          inner = inner && F_.indexOf(world::Cell{c.i + di, c.j + dj}) >= 0;
+      if (inner)
+        bump_ = static_cast<int>(k);
+    }
+  }
+
+  int bump() const { return bump_; }
+  const world::FeasibleSet& F() const { return F_; }
+  /** @brief Whether set-up read F index k. */
+  bool read(std::size_t k) const { return read_[k]; }
+
+  /** @brief The floor and lobe tests of the measured-out jammer (its best reading peak_dbm at the peak). */
+  double tests(const LocalizerParams& p, const world::Cell& c, double peak_dbm = -45.0) const
+  {
     const double r0 = p.lobe_ref_distance_m;
     return std::max(-110.0 + p.peak_floor_margin_db,
-                    -45.0 - 20.0 * std::log10(std::max(distance(c, pc), r0) / r0) + p.lobe_margin_db);
-  };
-  // The bump's cell: ~28 m from the peak, its 8 neighbours in F.
-  int bump = -1;
-  for (std::size_t k = 0; k < F.size() && bump < 0; ++k)
-  {
-    const world::Cell c = F.cell(k);
-    if (std::abs(distance(c, pc) - 28.0) > 1.0)
-      continue;
-    bool inner = true;
-    for (int di = -1; di <= 1; ++di)
-      for (int dj = -1; dj <= 1; ++dj)
-        inner = inner && F.indexOf(world::Cell{c.i + di, c.j + dj}) >= 0;
-    if (inner)
-      bump = static_cast<int>(k);
+                    peak_dbm - 20.0 * std::log10(std::max(distance(c, pc_), r0) / r0) + p.lobe_margin_db);
   }
-  ASSERT_GE(bump, 0);
-  const world::Cell bc = F.cell(static_cast<std::size_t>(bump));
-  std::vector<bool> read(F.size(), false);
-  auto setUp = [&](const LocalizerParams& params) {
-    auto loc = std::make_unique<JammerLocalizer>(w, params, pc);
-    measureOutPeak(*loc, w, peak, params.local_radius_m + 4.0);
-    for (std::size_t k = 0; k < F.size(); ++k)
-      read[k] = read[k] || distance(F.cell(k), pc) <= params.local_radius_m + 4.0;
+
+  std::unique_ptr<JammerLocalizer> setUp(const LocalizerParams& p)
+  {
+    const world::Cell bc = F_.cell(static_cast<std::size_t>(bump_));
+    read_.assign(F_.size(), false);
+    auto loc = std::make_unique<JammerLocalizer>(w_, p, pc_);
+    measureOutPeak(*loc, w_, searchPeak(F_), p.local_radius_m + 4.0);
+    for (std::size_t k = 0; k < F_.size(); ++k)
+      read_[k] = distance(F_.cell(k), pc_) <= p.local_radius_m + 4.0;
     for (int di = -1; di <= 1; ++di)
       for (int dj = -1; dj <= 1; ++dj)
         if (di != 0 || dj != 0)
         {
-          const int k = F.indexOf(world::Cell{bc.i + di, bc.j + dj});
-          loc->addReading(at(w, k, tests(bc) - 2.0));
-          read[static_cast<std::size_t>(k)] = true;
+          const int k = F_.indexOf(world::Cell{bc.i + di, bc.j + dj});
+          loc->addReading(at(w_, k, tests(p, bc) - 2.0));
+          read_[static_cast<std::size_t>(k)] = true;
         }
     // Floor readings on every other cell around the peak's disc, away from the bump: the prior mean of the unread
     // cells drops below the tests, as on a city map, where most readings are near the floor.
-    for (std::size_t k = 0; k < F.size(); ++k)
+    for (std::size_t k = 0; k < F_.size(); ++k)
     {
-      const world::Cell c = F.cell(k);
-      const double d = distance(c, pc);
-      if ((c.i + c.j) % 2 == 0 && d > params.local_radius_m + 4.0 && d < 50.0 &&
-          distance(c, bc) > 2.0 * params.local_radius_m)
+      const world::Cell c = F_.cell(k);
+      const double d = distance(c, pc_);
+      if ((c.i + c.j) % 2 == 0 && d > p.local_radius_m + 4.0 && d < 50.0 && distance(c, bc) > 2.0 * p.local_radius_m)
       {
-        loc->addReading(at(w, static_cast<int>(k), -110.0));
-        read[k] = true;
+        loc->addReading(at(w_, static_cast<int>(k), -110.0));
+        read_[k] = true;
       }
     }
     EXPECT_TRUE(loc->update());
     return loc;
-  };
-  auto with = setUp(p);
+  }
+
+  /** @brief The unread cell of largest unexplained UCB among those whose mean comes near the tests, -1 none. */
+  int bumpTarget(const JammerLocalizer& loc, const LocalizerParams& p) const
+  {
+    const Eigen::VectorXd& mean = loc.posteriorMean();
+    const Eigen::VectorXd& u = loc.acquisitionMap();
+    const double peak_dbm = loc.estimates().jammers.front().peak_dbm;
+    int best = -1;
+    for (std::size_t k = 0; k < F_.size(); ++k)
+      if (!read_[k] && u[k] > 0.0 && mean[k] >= tests(p, F_.cell(k), peak_dbm) - p.search_evidence_db &&
+          (best < 0 || u[k] > u[best]))
+        best = static_cast<int>(k);
+    return best;
+  }
+
+private:
+  double distance(const world::Cell& a, const world::Cell& b) const
+  {
+    return std::hypot(a.i - b.i, a.j - b.j) * w_.geometry().resolution;
+  }
+
+  const world::WorldModel& w_;
+  const world::FeasibleSet& F_;
+  const world::Cell pc_;
+  int bump_ = -1;
+  std::vector<bool> read_;
+};
+
+LocalizerParams bumpParams()
+{
+  LocalizerParams p = searchParams();
+  p.search_evidence_db = LocalizerParams().search_evidence_db;
+  return p;
+}
+}  // namespace
+
+TEST(JammerLocalizer, SearchGoesFirstToABumpTheReadingsShow)
+{
+  // The search names its target among the unread cells whose mean itself comes within search_evidence_db of the
+  // tests, not the map's maximum.
+  BumpScene scene;
+  ASSERT_GE(scene.bump(), 0);
+  LocalizerParams p = bumpParams();
+  auto with = scene.setUp(p);
   ASSERT_EQ(with->estimates().jammers.size(), 1u);  // the bump's readings are below the lobe test
   const AcquireResult a = with->acquire();
   EXPECT_TRUE(a.search);
   ASSERT_TRUE(a.target.has_value());
-  // The target: the unread cell of largest unexplained UCB among those whose mean comes near the tests.
-  const Eigen::VectorXd& mean = with->posteriorMean();
-  const Eigen::VectorXd& u = with->acquisitionMap();
-  int expected = -1;
-  for (std::size_t k = 0; k < F.size(); ++k)
-    if (!read[k] && u[k] > 0.0 && mean[k] >= tests(F.cell(k)) - p.search_evidence_db &&
-        (expected < 0 || u[k] > u[expected]))
-      expected = static_cast<int>(k);
+  const int expected = scene.bumpTarget(*with, p);
   ASSERT_GE(expected, 0);
-  EXPECT_EQ(*a.target, F.cell(static_cast<std::size_t>(expected)));
+  EXPECT_EQ(*a.target, scene.F().cell(static_cast<std::size_t>(expected)));
   // The map's maximum is elsewhere, on a cell whose optimism is its variance (its mean far below the tests).
+  const Eigen::VectorXd& u = with->acquisitionMap();
   const int top = meanArgmax(u);
   ASSERT_GE(top, 0);
   EXPECT_NE(top, expected);
-  EXPECT_LT(mean[top], tests(F.cell(static_cast<std::size_t>(top))) - p.search_evidence_db);
+  const world::Cell tc = scene.F().cell(static_cast<std::size_t>(top));
+  EXPECT_LT(with->posteriorMean()[top], scene.tests(p, tc) - p.search_evidence_db);
   // Without the preference the strategy plans to that maximum.
   p.search_evidence_db = -1000.0;
-  const AcquireResult b = setUp(p)->acquire();
+  const AcquireResult b = scene.setUp(p)->acquire();
   EXPECT_TRUE(b.search);
   EXPECT_FALSE(b.target.has_value());
+}
+
+TEST(JammerLocalizer, SearchGivesABumpUpAfterPatienceWithoutANewBestOrEstimate)
+{
+  // K plans on the bump that bring neither a new best reading nor a new estimate: the next plans go to the map's
+  // maximum; a new best reading re-arms the preference. Patience 0 never gives up.
+  BumpScene scene;
+  ASSERT_GE(scene.bump(), 0);
+  for (int patience : {0, 3})
+  {
+    SCOPED_TRACE(patience);
+    LocalizerParams p = bumpParams();
+    p.search_evidence_patience = patience;
+    auto loc = scene.setUp(p);
+    int target = -1;
+    for (int plan = 0; plan < 5; ++plan)
+    {
+      SCOPED_TRACE(plan);
+      const AcquireResult a = loc->acquire();  // the agent stays: no reading, no new best
+      EXPECT_TRUE(a.search);
+      if (plan == 0)
+        target = scene.bumpTarget(*loc, p);
+      ASSERT_GE(target, 0);
+      if (patience == 0 || plan < patience)
+      {
+        ASSERT_TRUE(a.target.has_value());
+        EXPECT_EQ(*a.target, scene.F().cell(static_cast<std::size_t>(target)));
+      }
+      else if (a.target)  // the map's maximum, kept
+      {
+        EXPECT_EQ(*a.target, scene.F().cell(static_cast<std::size_t>(meanArgmax(loc->acquisitionMap()))));
+      }
+    }
+    // A new best reading at the jammer's peak: back to a bump (patience 0 keeps the one it has).
+    loc->addReading(at(tinyWorld(), searchPeak(scene.F()), -44.0));
+    ASSERT_TRUE(loc->update());
+    ASSERT_EQ(loc->estimates().jammers.size(), 1u);
+    const AcquireResult again = loc->acquire();
+    EXPECT_TRUE(again.search);
+    ASSERT_TRUE(again.target.has_value());
+    const int expected = patience == 0 ? target : scene.bumpTarget(*loc, p);
+    ASSERT_GE(expected, 0);
+    EXPECT_EQ(*again.target, scene.F().cell(static_cast<std::size_t>(expected)));
+  }
 }
 
 TEST(JammerLocalizer, SearchHasNothingToDoWithoutAJammer)

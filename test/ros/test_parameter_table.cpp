@@ -155,6 +155,8 @@ TEST(ParameterTable, DefaultsAreTheCoreDefaults)
   EXPECT_EQ(paper.max_jammers, best.max_jammers);
   EXPECT_EQ(std::get<double>(defaultOf("search_evidence", gp)), best.search_evidence_db);
   EXPECT_EQ(paper.search_evidence_db, best.search_evidence_db);
+  EXPECT_EQ(std::get<int>(defaultOf("search_evidence_patience", gp)), best.search_evidence_patience);
+  EXPECT_EQ(paper.search_evidence_patience, best.search_evidence_patience);
   for (const auto& p : {best, paper})
   {
     EXPECT_EQ(std::get<std::string>(defaultOf("acquisition", gp)), p.acquisition);

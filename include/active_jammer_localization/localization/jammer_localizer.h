@@ -214,6 +214,9 @@ private:
     // itself came within search_evidence_db of the tests there (a bump the readings show).
     int search_target = -1;
     bool search_target_evidence = false;
+    // Search evidence patience: consecutive plans on such targets without a new best reading or estimate.
+    int evidence_plans = 0;
+    std::size_t last_plan_jammers = 0;
   };
   const Robot& robotAt(int robot) const;
   /** @brief F index of the robot of the running acquire() / plan(). */

@@ -111,6 +111,10 @@ struct LocalizerParams : gp::RefitParams, gp::ModelBounds, PeakParams
    *         yet at them); elsewhere the unexplained UCB is mostly variance. Finite; far below 0 (e.g. -1000) turns
    *         the preference off (docs/RESULTS.md, "A bump the readings show"). [5] */
   double search_evidence_db = 5.0;
+  /** @brief Give that preference up after this many search plans on such cells that brought neither a new best
+   *         reading nor a new estimate, until one of them comes (a bump that is a lobe of a finished estimate
+   *         holds the robot otherwise); 0 = never (docs/RESULTS.md, "A bump that gives nothing"). [25] */
+  int search_evidence_patience = 25;
 
   // --- Teams (ours; JammerLocalizer::commit()) ---
   /** @brief Hallucinated readings per committed robot: at most this many of its reading cells, evenly spread along
