@@ -139,6 +139,10 @@ search_evidence: 5.0
 # Give that preference up after this many search plans on such cells that brought neither a new best reading nor a new
 # estimate, until one comes (0 = never). Range: >= 0. Default 25.
 search_evidence_patience: 25
+# Before those, the search goes to the cell where one more jammer would explain the readings' excess over the found
+# jammers' fitted envelopes best, when that lowers the sum of squared excesses by at least this many nominal noise
+# variances (0 = off). Range: >= 0.0. Default 25.0.
+search_scan_gain: 25.0
 # A team sharing this model: robot names (YAML list, or one comma-separated string); each robot's pose is
 # <name>/<robot_frame>, its acquisition map and target go to <name>/acquisition_raw for its own aucb_planner
 # (docs/ROS.md "Teams"); absent = one robot at robot_frame.

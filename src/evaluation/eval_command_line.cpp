@@ -213,7 +213,13 @@ cli::CommandLine commandLine()
                  &LP::search_evidence_db).c_str())
       ("search-evidence-patience", po::value<int>()->value_name("K")->notifier(cli::atLeast("--search-evidence-patience", 0)),
        described("give that preference up after K such plans without a new best reading or estimate (0 = never)",
-                 &LP::search_evidence_patience).c_str());
+                 &LP::search_evidence_patience).c_str())
+      ("search-scan-gain", po::value<double>()->value_name("G")->notifier([](const double& v) {
+         if (!(std::isfinite(v) && v >= 0.0))
+           throw cli::UsageError("--search-scan-gain must be finite and >= 0 (got " + cli::valueText(v) + ")");
+       }),
+       described("first to where one more jammer explains the readings' excess by G noise variances (0 = off)",
+                 &LP::search_scan_gain).c_str());
 
   const Sensing sensing;
   cl.group("Sensing and receiver noise").add_options()
@@ -397,6 +403,7 @@ EvalOptions parseEvalArgs(const std::vector<std::string>& args)
   overrideSwitch(vm, "search-jammers", p.search_jammers);
   override(vm, "search-evidence", p.search_evidence_db);
   override(vm, "search-evidence-patience", p.search_evidence_patience);
+  override(vm, "search-scan-gain", p.search_scan_gain);
   Sensing& s = o.sensing;
   s.mode = sensingModeFromString(vm["sensing"].as<std::string>());
   override(vm, "reading-spacing", s.reading_spacing_m);

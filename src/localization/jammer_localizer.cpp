@@ -62,6 +62,7 @@ JammerLocalizer::JammerLocalizer(const world::WorldModel& world, const Localizer
   , features_(world.gpFeatures())
   , floor_(world.scenario().measurement.floor_dbm)
   , peak_finder_(world.feasibleSet(), world.geometry(), params_, floor_)
+  , source_scan_(world.feasibleSet(), world.geometry(), peak_finder_, floor_)
   , strategy_rng_(params.seed * 2246822519u + 3u)
 {
   const world::FeasibleSet& F = world_.feasibleSet();
@@ -291,12 +292,7 @@ void JammerLocalizer::computeEstimates()
     e.region_radius_m = region.radius_m;
     e.max_sigma_region_db = region.max_sigma_db;
   }
-  std::vector<PeakReading> usable;
-  usable.reserve(y_all_.size());
-  for (std::size_t r = 0; r < y_all_.size(); ++r)
-    if (!gated_all_[r])
-      usable.push_back(PeakReading{cell_all_[r], y_all_[r]});
-  e.jammers = peak_finder_.find(mean, variance, usable, params_.region_beta);
+  e.jammers = peak_finder_.find(mean, variance, usableReadings(), params_.region_beta);
   if (e.sme.valid)
   {
     sme_history_.push_back(e.sme.cell);
@@ -352,6 +348,16 @@ int JammerLocalizer::localTarget(const Estimate& peak, double level) const
     if (best < 0 || acquisition_map_[k] > acquisition_map_[best])
       best = k;
   return best;
+}
+
+std::vector<PeakReading> JammerLocalizer::usableReadings() const
+{
+  std::vector<PeakReading> usable;
+  usable.reserve(y_all_.size());
+  for (std::size_t r = 0; r < y_all_.size(); ++r)
+    if (!gated_all_[r])
+      usable.push_back(PeakReading{cell_all_[r], y_all_[r]});
+  return usable;
 }
 
 bool JammerLocalizer::peakFinished(const JammerEstimate& e) const
@@ -451,10 +457,25 @@ bool JammerLocalizer::searchFurther(AcquireResult& out)
         unreadCandidate(static_cast<int>(k)) && (evidence < 0 || unexplained[k] > unexplained[evidence]))
       evidence = static_cast<int>(k);
   }
-  if (!(best > 0.0))
+  // A jammer only its shoulder shows: the readings' excess over the found jammers' envelopes (SourceScan).
+  SourceCandidate hidden;
+  if (evidence_allowed && params_.search_scan_gain > 0.0)
+  {
+    hidden = source_scan_.best(usableReadings(), finished, [this](int k) { return unreadCandidate(k); });
+    if (hidden.gain_db2 < params_.search_scan_gain * nominal_noise_)
+      hidden.cell = -1;
+  }
+  if (!(best > 0.0) && hidden.cell < 0)
     return false;  // nothing left that could hold a reportable jammer: refine what was found
   acquisition_map_ = std::move(unexplained);
   out.search = true;
+  if (hidden.cell >= 0)
+  {
+    me.search_target_evidence = true;  // counts against the bump patience; recomputed every plan, not kept
+    out.target = F.cell(static_cast<std::size_t>(hidden.cell));
+    ++me.evidence_plans;
+    return true;
+  }
   // Keep heading for the last target while it is unread and may still hold a jammer: the map's maximum moves as
   // each path's readings arrive, and with a budget per iteration chasing every new maximum reaches none. A bump
   // the readings show comes first: the model smooths a jammer's sharp peak, so the readings near a second one

@@ -106,6 +106,7 @@ void validate(const LocalizerParams& p)
           "local_every >= 0, local_radius_m finite and >= 0, local_patience >= 0");
   require(std::isfinite(p.search_evidence_db), "search_evidence_db must be finite");
   require(p.search_evidence_patience >= 0, "search_evidence_patience must be >= 0");
+  require(std::isfinite(p.search_scan_gain) && p.search_scan_gain >= 0.0, "search_scan_gain must be finite and >= 0");
   PeakFinder::validate(p);
   require(p.stop_window >= 1 && p.stop_radius_m >= 0.0 && p.stop_region_m >= 0.0, "stop rule values");
 }

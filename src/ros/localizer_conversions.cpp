@@ -89,6 +89,7 @@ void loadLocalizerParams(const ParamReader& r, localization::LocalizerParams& p)
   r.override("search_jammers", p.search_jammers);
   p.search_evidence_db = r.get<double>("search_evidence");
   p.search_evidence_patience = r.get<int>("search_evidence_patience");
+  p.search_scan_gain = r.get<double>("search_scan_gain");
   p.team_hallucinations = r.get<int>("team_hallucinations");
   localization::validate(p);
 }

@@ -276,6 +276,12 @@ std::vector<ParamSpec> buildTable()
            "reading nor a new estimate, until one comes (0 = never)")
           .def(25)
           .atLeast(0),
+      Spec("search_scan_gain", kGpMapper, kDouble,
+           "Before those, the search goes to the cell where one more jammer would explain the readings' excess over "
+           "the found jammers' fitted envelopes best, when that lowers the sum of squared excesses by at least this "
+           "many nominal noise variances (0 = off)")
+          .def(25.0)
+          .atLeast(0.0),
       Spec("robots", kGpMapper, kString,
            "A team sharing this model: robot names (YAML list, or one comma-separated string); each robot's pose is "
            "<name>/<robot_frame>, its acquisition map and target go to <name>/acquisition_raw for its own "

@@ -113,6 +113,11 @@ TEST(EvalCommandLine, SeveralJammersSettings)
             7);
   EXPECT_THROW(parseEvalArgs({"--scenario", "x", "--out", "o", "--search-evidence-patience", "-1"}),
                cli::UsageError);
+  EXPECT_DOUBLE_EQ(d.params.search_scan_gain, localization::LocalizerParams().search_scan_gain);
+  EXPECT_DOUBLE_EQ(parseEvalArgs({"--scenario", "x", "--out", "o", "--search-scan-gain", "0"}).params.search_scan_gain,
+                   0.0);
+  for (const char* bad : {"-1", "inf", "nan"})
+    EXPECT_THROW(parseEvalArgs({"--scenario", "x", "--out", "o", "--search-scan-gain", bad}), cli::UsageError);
 }
 
 TEST(EvalCommandLine, SweepAndMerge)

@@ -321,6 +321,7 @@ LocalizerParams searchParams()
   // On this small map the prior mean of the unread cells is near the tests, so they would all count as a bump;
   // the preference has its own test (SearchGoesFirstToABumpTheReadingsShow).
   p.search_evidence_db = -1000.0;
+  p.search_scan_gain = 0.0;  // likewise the scan (SearchGoesToAJammerOnlyItsShoulderShows)
   return p;
 }
 
@@ -616,6 +617,68 @@ TEST(JammerLocalizer, SearchGivesABumpUpAfterPatienceWithoutANewBestOrEstimate)
     const int expected = patience == 0 ? target : scene.bumpTarget(*loc, p);
     ASSERT_GE(expected, 0);
     EXPECT_EQ(*again.target, scene.F().cell(static_cast<std::size_t>(expected)));
+  }
+}
+
+TEST(JammerLocalizer, SearchGoesToAJammerOnlyItsShoulderShows)
+{
+  // A measured-out jammer and the shoulder of an equal one 30 m away (readings 8-20 m from it, below the lobe test,
+  // none nearer): with search_scan_gain the search plans to the second one's cell, without it elsewhere; the scan
+  // counts against the bump patience.
+  const world::WorldModel& w = tinyWorld();
+  const world::FeasibleSet& F = w.feasibleSet();
+  const double res = w.geometry().resolution;
+  const int peak = searchPeak(F);
+  const world::Cell pc = F.cell(peak);
+  auto metres = [&](const world::Cell& a, const world::Cell& b) { return std::hypot(a.i - b.i, a.j - b.j) * res; };
+  int hidden = -1;
+  for (std::size_t k = 0; k < F.size() && hidden < 0; ++k)
+    if (std::abs(metres(F.cell(k), pc) - 30.0) <= 1.0 && metres(F.cell(k), pc) > 0.0)
+      hidden = static_cast<int>(k);
+  ASSERT_GE(hidden, 0);
+  const world::Cell hc = F.cell(static_cast<std::size_t>(hidden));
+  auto scene = [&](const LocalizerParams& p) {
+    auto loc = std::make_unique<JammerLocalizer>(w, p, pc);
+    measureOutPeak(*loc, w, peak, p.local_radius_m + 4.0);
+    for (std::size_t k = 0; k < F.size(); ++k)
+    {
+      const double dh = metres(F.cell(k), hc);
+      if (dh >= 8.0 && dh <= 20.0 && metres(F.cell(k), pc) > p.local_radius_m + 4.0)
+        loc->addReading(at(w, static_cast<int>(k), -45.0 - 20.0 * std::log10(dh)));
+    }
+    EXPECT_TRUE(loc->update());
+    EXPECT_EQ(loc->estimates().jammers.size(), 1u);  // the shoulder stays below the lobe test
+    return loc;
+  };
+  LocalizerParams p = searchParams();
+  p.search_scan_gain = 1.0;
+  p.search_evidence_patience = 3;
+  auto with = scene(p);
+  for (int plan = 0; plan < 4; ++plan)
+  {
+    SCOPED_TRACE(plan);
+    const AcquireResult a = with->acquire();  // the agent stays: no new best reading
+    EXPECT_TRUE(a.search);
+    if (plan < 3)
+    {
+      ASSERT_TRUE(a.target.has_value());
+      EXPECT_LE(metres(*a.target, hc), 6.0);
+    }
+    else if (a.target)
+    {
+      EXPECT_GT(metres(*a.target, hc), 6.0);  // patience spent: the map's maximum
+    }
+  }
+  for (double gain : {0.0, 1e9})
+  {
+    SCOPED_TRACE(gain);
+    p.search_scan_gain = gain;
+    const AcquireResult b = scene(p)->acquire();
+    EXPECT_TRUE(b.search);
+    if (b.target)
+    {
+      EXPECT_GT(metres(*b.target, hc), 6.0);
+    }
   }
 }
 

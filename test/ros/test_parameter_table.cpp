@@ -157,6 +157,8 @@ TEST(ParameterTable, DefaultsAreTheCoreDefaults)
   EXPECT_EQ(paper.search_evidence_db, best.search_evidence_db);
   EXPECT_EQ(std::get<int>(defaultOf("search_evidence_patience", gp)), best.search_evidence_patience);
   EXPECT_EQ(paper.search_evidence_patience, best.search_evidence_patience);
+  EXPECT_EQ(std::get<double>(defaultOf("search_scan_gain", gp)), best.search_scan_gain);
+  EXPECT_EQ(paper.search_scan_gain, best.search_scan_gain);
   for (const auto& p : {best, paper})
   {
     EXPECT_EQ(std::get<std::string>(defaultOf("acquisition", gp)), p.acquisition);

@@ -18,6 +18,7 @@
 #include "active_jammer_localization/localization/estimate.h"
 #include "active_jammer_localization/localization/localizer_params.h"
 #include "active_jammer_localization/localization/peak_finder.h"
+#include "active_jammer_localization/localization/source_scan.h"
 #include "active_jammer_localization/planning/sampling_strategy.h"
 #include "active_jammer_localization/world/reading.h"
 #include "active_jammer_localization/world/world_model.h"
@@ -238,6 +239,8 @@ private:
   /** @brief Unmeasured F cells (not the agent's) within local_radius_m of peak whose UCB mean + kappa sigma still
    *         exceeds level [dBm]: where a reading can still beat the peak's best one. */
   std::vector<int> unmeasuredAbove(const Estimate& peak, double level) const;
+  /** @brief Every reading but the gated outliers, in arrival order (what the list and the scan read). */
+  std::vector<PeakReading> usableReadings() const;
   /** @brief A jammer estimate whose peak is measured out: its best reading lies within exploit_radius_m of its
    *         mean's peak and unmeasuredAbove() is empty around it. */
   bool peakFinished(const JammerEstimate& e) const;
@@ -260,6 +263,7 @@ private:
   std::optional<double> floor_;
   double nominal_noise_ = 2.5;
   PeakFinder peak_finder_;
+  SourceScan source_scan_;
 
   std::mt19937 strategy_rng_;
   acquisition::AcquisitionFunctionPtr acquisition_;

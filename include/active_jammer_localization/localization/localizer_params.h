@@ -115,6 +115,11 @@ struct LocalizerParams : gp::RefitParams, gp::ModelBounds, PeakParams
    *         reading nor a new estimate, until one of them comes (a bump that is a lobe of a finished estimate
    *         holds the robot otherwise); 0 = never (docs/RESULTS.md, "A bump that gives nothing"). [25] */
   int search_evidence_patience = 25;
+  /** @brief Before those, the search goes to the cell where one more jammer would explain the readings' excess over
+   *         the finished estimates' fitted envelopes best (SourceScan), when that lowers the sum of squared excesses
+   *         by at least this many nominal noise variances; 0 = off (docs/LOCALIZATION.md, "Searching for further
+   *         jammers", item 5; docs/RESULTS.md, "A jammer only its shoulder shows"). [25] */
+  double search_scan_gain = 25.0;
 
   // --- Teams (ours; JammerLocalizer::commit()) ---
   /** @brief Hallucinated readings per committed robot: at most this many of its reading cells, evenly spread along
