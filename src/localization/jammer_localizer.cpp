@@ -439,21 +439,18 @@ bool JammerLocalizer::searchFurther(AcquireResult& out)
   const Eigen::VectorXd& variance = planningVariance();
   const world::FeasibleSet& F = world_.feasibleSet();
   const world::GridGeometry& g = world_.geometry();
-  const double floor_level = peak_finder_.floorLevel();
-  Eigen::VectorXd unexplained(mean.size());
+  Eigen::VectorXd explained(mean.size()), unexplained(mean.size());
   double best = -std::numeric_limits<double>::infinity();
   int evidence = -1;  // the best unread cell whose mean alone comes within search_evidence_db of the tests
   for (Eigen::Index k = 0; k < mean.size(); ++k)
   {
     const world::Cell& c = F.cell(static_cast<std::size_t>(k));
-    double explained = floor_level;
-    for (const JammerEstimate* e : finished)
-      explained = std::max(explained, peak_finder_.lobeLevel(*e, g.centerX(c.i), g.centerY(c.j)));
-    unexplained[k] = mean[k] + params_.kappa * std::sqrt(std::max(variance[k], 0.0)) - explained;
+    explained[k] = peak_finder_.testLevel(finished, g.centerX(c.i), g.centerY(c.j));
+    unexplained[k] = mean[k] + params_.kappa * std::sqrt(std::max(variance[k], 0.0)) - explained[k];
     if (!std::isfinite(unexplained[k]))
       unexplained[k] = -std::numeric_limits<double>::max();
     best = std::max(best, unexplained[k]);
-    if (evidence_allowed && unexplained[k] > 0.0 && mean[k] >= explained - params_.search_evidence_db &&
+    if (evidence_allowed && unexplained[k] > 0.0 && mean[k] >= explained[k] - params_.search_evidence_db &&
         unreadCandidate(static_cast<int>(k)) && (evidence < 0 || unexplained[k] > unexplained[evidence]))
       evidence = static_cast<int>(k);
   }
@@ -461,7 +458,7 @@ bool JammerLocalizer::searchFurther(AcquireResult& out)
   SourceCandidate hidden;
   if (evidence_allowed && params_.search_scan_gain > 0.0)
   {
-    hidden = source_scan_.best(usableReadings(), finished, [this](int k) { return unreadCandidate(k); });
+    hidden = source_scan_.best(usableReadings(), finished, explained, [this](int k) { return unreadCandidate(k); });
     if (hidden.gain_db2 < params_.search_scan_gain * nominal_noise_)
       hidden.cell = -1;
   }
@@ -469,20 +466,19 @@ bool JammerLocalizer::searchFurther(AcquireResult& out)
     return false;  // nothing left that could hold a reportable jammer: refine what was found
   acquisition_map_ = std::move(unexplained);
   out.search = true;
+  // The scan's cell first. Else keep heading for the last target while it is unread and may still hold a jammer:
+  // the map's maximum moves as each path's readings arrive, and with a budget per iteration chasing every new
+  // maximum reaches none. A bump the readings show comes first: the model smooths a jammer's sharp peak, so the
+  // readings near a second one stay below the list's tests until one is taken at it, while far optimism is the
+  // variance alone. Bumps that gave neither a new best reading nor an estimate for search_evidence_patience plans
+  // give way to u's maximum.
   if (hidden.cell >= 0)
   {
     me.search_target_evidence = true;  // counts against the bump patience; recomputed every plan, not kept
     out.target = F.cell(static_cast<std::size_t>(hidden.cell));
-    ++me.evidence_plans;
-    return true;
   }
-  // Keep heading for the last target while it is unread and may still hold a jammer: the map's maximum moves as
-  // each path's readings arrive, and with a budget per iteration chasing every new maximum reaches none. A bump
-  // the readings show comes first: the model smooths a jammer's sharp peak, so the readings near a second one
-  // stay below the list's tests until one is taken at it, while far optimism is the variance alone. Bumps that
-  // gave neither a new best reading nor an estimate for search_evidence_patience plans give way to u's maximum.
-  if (unreadCandidate(previous_target) && acquisition_map_[previous_target] > 0.0 &&
-      (previous_evidence ? evidence_allowed : evidence < 0))
+  else if (unreadCandidate(previous_target) && acquisition_map_[previous_target] > 0.0 &&
+           (previous_evidence ? evidence_allowed : evidence < 0))
   {
     kept_target = previous_target;
     me.search_target_evidence = previous_evidence;

@@ -100,6 +100,14 @@ double PeakFinder::lobeLevel(const JammerEstimate& s, double x, double y) const
   return s.peak_dbm - 20.0 * std::log10(std::max(d, r0) / r0) + params_.lobe_margin_db;
 }
 
+double PeakFinder::testLevel(const std::vector<const JammerEstimate*>& found, double x, double y) const
+{
+  double level = floorLevel();
+  for (const JammerEstimate* s : found)
+    level = std::max(level, lobeLevel(*s, x, y));
+  return level;
+}
+
 Estimate PeakFinder::cellEstimate(const world::Cell& c) const
 {
   Estimate e;

@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <unordered_map>
 
 namespace active_jammer_localization
@@ -83,21 +86,25 @@ SourceEnvelope SourceScan::fitEnvelope(double x, double y, double peak_dbm,
 }
 
 SourceCandidate SourceScan::best(const std::vector<PeakReading>& readings,
-                                 const std::vector<const JammerEstimate*>& found,
+                                 const std::vector<const JammerEstimate*>& found, const Eigen::VectorXd& test_level,
                                  const std::function<bool(int)>& candidate) const
 {
+  if (test_level.size() != static_cast<Eigen::Index>(F_.size()))
+    throw std::invalid_argument("SourceScan::best: test_level has " + std::to_string(test_level.size()) +
+                                " values for " + std::to_string(F_.size()) + " cells");
   SourceCandidate out;
   if (found.empty())
     return out;
   // One value per cell (the mean in dB): path sensing reads a cell many times.
-  std::unordered_map<long long, std::size_t> index_of;
+  std::unordered_map<std::uint64_t, std::size_t> index_of;
   std::vector<PeakReading> merged;
   std::vector<int> count;
   for (const PeakReading& r : readings)
   {
     if (!std::isfinite(r.rss_dbm))
       continue;
-    const long long key = (static_cast<long long>(r.cell.i) << 32) ^ static_cast<unsigned int>(r.cell.j);
+    const std::uint64_t key = (std::uint64_t{static_cast<std::uint32_t>(r.cell.i)} << 32) |
+                              static_cast<std::uint32_t>(r.cell.j);
     const auto it = index_of.emplace(key, merged.size());
     if (it.second)
     {
@@ -155,16 +162,17 @@ SourceCandidate SourceScan::best(const std::vector<PeakReading>& readings,
       }
   }
   const double r0 = peaks_.params().lobe_ref_distance_m;
-  // The gain of one more source at cell k, its power tried from the lobe test upwards in steps of step_db.
+  // The gain of one more source at cell k, its power tried from the test level upwards in steps of step_db.
+  std::vector<double> a, ex;  // per near reading: path gain / baseline, excess (reused: thousands of candidates)
   auto evaluate = [&](int k, double step_db, SourceCandidate& best) {
-    const world::Cell& c = F_.cell(static_cast<std::size_t>(k));
-    const double x = g_.centerX(c.i), y = g_.centerY(c.j);
-    double lobe = peaks_.floorLevel();
-    for (const JammerEstimate* e : found)
-      lobe = std::max(lobe, peaks_.lobeLevel(*e, x, y));
+    const double lobe = test_level[k];
     if (!std::isfinite(lobe))
       return;
-    std::vector<double> a, ex;  // per near reading: path gain / baseline, excess
+    const world::Cell& c = F_.cell(static_cast<std::size_t>(k));
+    const double x = g_.centerX(c.i), y = g_.centerY(c.j);
+    a.clear();
+    ex.clear();
+    double bound = 0.0;  // no power lowers a reading's squared excess below 0: the gain is at most this
     for (std::size_t r = 0; r < pts.size(); ++r)
     {
       const double d = std::hypot(pts[r].x - x, pts[r].y - y);
@@ -172,7 +180,10 @@ SourceCandidate SourceScan::best(const std::vector<PeakReading>& readings,
         continue;
       a.push_back(std::pow(std::max(d, r0) / r0, -2.0) / base_mw[r]);
       ex.push_back(excess[r]);
+      bound += excess[r] * excess[r];
     }
+    if (!(bound > best.gain_db2))
+      return;
     for (double p = lobe; p <= lobe + kPowerSpan + 1e-9; p += step_db)
     {
       const double q = linear(p);

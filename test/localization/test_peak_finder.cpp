@@ -164,6 +164,27 @@ TEST(PeakFinder, EveryReadingAtTheFloorGivesNoEstimate)
       PeakFinder(w.F, w.g, PeakParams(), kFloor).find(Eigen::VectorXd(), Eigen::VectorXd(), readings, 2.0).empty());
 }
 
+TEST(PeakFinder, TheTestLevelIsTheFloorTestOrTheStrongestLobeTest)
+{
+  const OpenGrid w(60, 1);
+  const PeakFinder peaks(w.F, w.g, PeakParams(), kFloor);
+  EXPECT_DOUBLE_EQ(peaks.testLevel({}, 30.0, 1.0), kFloor + PeakParams().peak_floor_margin_db);
+  JammerEstimate near, far;
+  near.boe.x = 10.0;
+  far.boe.x = 100.0;
+  near.boe.y = far.boe.y = 1.0;
+  near.peak_dbm = far.peak_dbm = -10.0;
+  // Next to near its lobe test rules; far from both the floor test does.
+  EXPECT_DOUBLE_EQ(peaks.testLevel({&near, &far}, 14.0, 1.0), peaks.lobeLevel(near, 14.0, 1.0));
+  EXPECT_DOUBLE_EQ(peaks.testLevel({&far, &near}, 96.0, 1.0), peaks.lobeLevel(far, 96.0, 1.0));
+  JammerEstimate weak = near;
+  weak.peak_dbm = kFloor;
+  EXPECT_DOUBLE_EQ(peaks.testLevel({&weak}, 110.0, 1.0), peaks.floorLevel());
+  // Without a floor only the lobe tests count.
+  EXPECT_EQ(PeakFinder(w.F, w.g, PeakParams(), std::nullopt).testLevel({}, 0.0, 0.0),
+            -std::numeric_limits<double>::infinity());
+}
+
 TEST(PeakFinder, RegionOfABasinAndOfAllOfF)
 {
   const OpenGrid w(5, 1);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -14,6 +16,15 @@ using namespace ajl_localization_test;
 
 namespace
 {
+/** The list's test level at every cell beside the estimates found. */
+Eigen::VectorXd testLevels(const OpenGrid& w, const PeakFinder& peaks, const std::vector<const JammerEstimate*>& found)
+{
+  Eigen::VectorXd level(static_cast<Eigen::Index>(w.F.size()));
+  for (Eigen::Index k = 0; k < level.size(); ++k)
+    level[k] = peaks.testLevel(found, w.x(static_cast<int>(k)), w.y(static_cast<int>(k)));
+  return level;
+}
+
 /** Two equal free-space jammers 50 m apart on an open 180 x 120 m grid. */
 struct TwoSources
 {
@@ -22,6 +33,13 @@ struct TwoSources
   Source b{100.0, 60.0, -10.0};
   PeakFinder peaks{w.F, w.g, PeakParams{}, kFloor};
   SourceScan scan{w.F, w.g, peaks, kFloor};
+
+  /** The scan with the list's test levels of found. */
+  SourceCandidate best(const std::vector<PeakReading>& r, const std::vector<const JammerEstimate*>& found,
+                       const std::function<bool(int)>& candidate) const
+  {
+    return scan.best(r, found, testLevels(w, peaks, found), candidate);
+  }
 
   double distanceTo(int k, const Source& s) const { return std::hypot(w.x(k) - s.x, w.y(k) - s.y); }
 
@@ -61,7 +79,7 @@ TEST(SourceScan, FindsASecondJammerFromItsShoulder)
   const TwoSources s;
   const Eigen::VectorXd f = field(s.w, {s.a, s.b});
   const JammerEstimate found = s.foundA(f);
-  const SourceCandidate c = s.scan.best(s.readings(f, 8.0), {&found}, anyCell);
+  const SourceCandidate c = s.best(s.readings(f, 8.0), {&found}, anyCell);
   ASSERT_GE(c.cell, 0);
   EXPECT_LT(s.distanceTo(c.cell, s.b), 6.0);
   EXPECT_GT(c.gain_db2, 0.0);
@@ -69,7 +87,7 @@ TEST(SourceScan, FindsASecondJammerFromItsShoulder)
 
   const Eigen::VectorXd f1 = field(s.w, {s.a});
   const JammerEstimate found1 = s.foundA(f1);
-  EXPECT_EQ(s.scan.best(s.readings(f1, 8.0), {&found1}, anyCell).cell, -1);
+  EXPECT_EQ(s.best(s.readings(f1, 8.0), {&found1}, anyCell).cell, -1);
 }
 
 TEST(SourceScan, OnlyProposesCandidateCellsAndNeedsAFoundJammer)
@@ -78,20 +96,25 @@ TEST(SourceScan, OnlyProposesCandidateCellsAndNeedsAFoundJammer)
   const Eigen::VectorXd f = field(s.w, {s.a, s.b});
   const JammerEstimate found = s.foundA(f);
   std::vector<PeakReading> r = s.readings(f, 8.0);
-  const SourceCandidate all = s.scan.best(r, {&found}, anyCell);
+  const SourceCandidate all = s.best(r, {&found}, anyCell);
   ASSERT_GE(all.cell, 0);
   // A non-finite reading changes nothing.
   r.push_back(PeakReading{s.w.F.cell(0), std::numeric_limits<double>::quiet_NaN()});
-  const SourceCandidate with_nan = s.scan.best(r, {&found}, anyCell);
+  const SourceCandidate with_nan = s.best(r, {&found}, anyCell);
   EXPECT_EQ(with_nan.cell, all.cell);
   EXPECT_DOUBLE_EQ(with_nan.gain_db2, all.gain_db2);
   // Cells near b excluded: the candidate lies elsewhere.
-  const SourceCandidate away = s.scan.best(r, {&found}, [&](int k) { return s.distanceTo(k, s.b) > 10.0; });
+  const SourceCandidate away = s.best(r, {&found}, [&](int k) { return s.distanceTo(k, s.b) > 10.0; });
   if (away.cell >= 0)
   {
     EXPECT_GT(s.distanceTo(away.cell, s.b), 10.0);
   }
-  EXPECT_EQ(s.scan.best(r, {}, anyCell).cell, -1);
+  EXPECT_EQ(s.best(r, {}, anyCell).cell, -1);
+  // Cells whose test level is not finite are not proposed; a level vector of the wrong size is an error.
+  Eigen::VectorXd level = testLevels(s.w, s.peaks, {&found});
+  level[all.cell] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(s.scan.best(r, {&found}, level, anyCell).cell, all.cell);
+  EXPECT_THROW(s.scan.best(r, {&found}, Eigen::VectorXd::Zero(3), anyCell), std::invalid_argument);
 }
 
 TEST(SourceScan, FitsTheEnvelopeAndLeavesBlockedReadingsOut)
@@ -121,7 +144,7 @@ TEST(SourceScan, FitsTheEnvelopeAndLeavesBlockedReadingsOut)
   found.boe.x = found.sme.x = sx;
   found.boe.y = found.sme.y = sy;
   found.peak_dbm = -16.0;
-  EXPECT_EQ(scan.best(clear, {&found}, anyCell).cell, -1);
+  EXPECT_EQ(scan.best(clear, {&found}, testLevels(w, peaks, {&found}), anyCell).cell, -1);
   // Fewer than three readings: free space through the best reading.
   const SourceEnvelope few = scan.fitEnvelope(sx, sy, -16.0, {r[0], r[1]});
   EXPECT_DOUBLE_EQ(few.exponent, 2.0);

@@ -118,6 +118,9 @@ public:
   /** @brief The lobe test's level at (x, y): the free-space envelope of the stronger estimate s plus lobe_margin_db;
    *         a peak read there at or below it is a lobe of s. */
   double lobeLevel(const JammerEstimate& s, double x, double y) const;
+  /** @brief The level a new peak at (x, y) must pass to be reported beside the estimates found: the floor test and
+   *         each one's lobe test (their maximum; floorLevel() when found is empty). */
+  double testLevel(const std::vector<const JammerEstimate*>& found, double x, double y) const;
 
 private:
   Estimate cellEstimate(const world::Cell& c) const;

@@ -7,6 +7,8 @@
 #include <optional>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "active_jammer_localization/localization/estimate.h"
 #include "active_jammer_localization/localization/peak_finder.h"
 #include "active_jammer_localization/world/feasible_set.h"
@@ -41,7 +43,7 @@ struct SourceCandidate
  * found jammers explain. The scan fits each finished estimate's envelope (a log-distance line through the readings
  * within kFitRadius of it, NLOS readings more than kNlosDrop below the line left out, refitted), takes each
  * reading's excess over the sum of the envelopes (in mW, with the floor), and finds the cell where one more
- * free-space source, strong enough to pass the lobe test there, lowers the sum of the squared excesses most.
+ * free-space source, strong enough to pass the list's tests there, lowers the sum of the squared excesses most.
  */
 class SourceScan
 {
@@ -62,10 +64,13 @@ public:
    * @brief The best cell for one more source.
    * @param[in] readings the usable readings (non-finite values are skipped)
    * @param[in] found the finished estimates (at least one; else no candidate)
+   * @param[in] test_level per F cell, the level a source there must pass (PeakFinder::testLevel of found; cells
+   *            with a non-finite level are not proposed)
    * @param[in] candidate which F cells may be proposed (e.g. unread ones)
+   * @throws std::invalid_argument when test_level does not hold one value per F cell
    */
   SourceCandidate best(const std::vector<PeakReading>& readings, const std::vector<const JammerEstimate*>& found,
-                       const std::function<bool(int)>& candidate) const;
+                       const Eigen::VectorXd& test_level, const std::function<bool(int)>& candidate) const;
 
 private:
   double envelopeAt(const SourceEnvelope& e, double x, double y) const;
