@@ -165,14 +165,13 @@ SourceCandidate SourceScan::best(const std::vector<PeakReading>& readings,
   // The gain of one more source at cell k, its power tried from the test level upwards in steps of step_db.
   std::vector<double> a, ex;  // per near reading: path gain / baseline, excess (reused: thousands of candidates)
   auto evaluate = [&](int k, double step_db, SourceCandidate& best) {
-    const double lobe = test_level[k];
-    if (!std::isfinite(lobe))
+    const double level = test_level[k];
+    if (!std::isfinite(level))
       return;
     const world::Cell& c = F_.cell(static_cast<std::size_t>(k));
     const double x = g_.centerX(c.i), y = g_.centerY(c.j);
     a.clear();
     ex.clear();
-    double bound = 0.0;  // no power lowers a reading's squared excess below 0: the gain is at most this
     for (std::size_t r = 0; r < pts.size(); ++r)
     {
       const double d = std::hypot(pts[r].x - x, pts[r].y - y);
@@ -180,18 +179,21 @@ SourceCandidate SourceScan::best(const std::vector<PeakReading>& readings,
         continue;
       a.push_back(std::pow(std::max(d, r0) / r0, -2.0) / base_mw[r]);
       ex.push_back(excess[r]);
-      bound += excess[r] * excess[r];
     }
-    if (!(bound > best.gain_db2))
-      return;
-    for (double p = lobe; p <= lobe + kPowerSpan + 1e-9; p += step_db)
+    for (double p = level; p <= level + kPowerSpan + 1e-9; p += step_db)
     {
       const double q = linear(p);
       double gain = 0.0;
+      // A bound on the gain at this and every higher power: each reading's rise only grows with the power, and
+      // its term ex^2 - (ex - rise)^2 is at most ex^2, or its value now once the rise has passed ex. Summed in the
+      // same order with the same operations, it bounds the computed gains too, so stopping changes no result.
+      double bound = 0.0;
       for (std::size_t r = 0; r < a.size(); ++r)
       {
         const double rise = 10.0 * std::log10(1.0 + q * a[r]);
-        gain += ex[r] * ex[r] - (ex[r] - rise) * (ex[r] - rise);
+        const double term = ex[r] * ex[r] - (ex[r] - rise) * (ex[r] - rise);
+        gain += term;
+        bound += rise <= ex[r] ? ex[r] * ex[r] : term;
       }
       if (gain > best.gain_db2)
       {
@@ -199,6 +201,8 @@ SourceCandidate SourceScan::best(const std::vector<PeakReading>& readings,
         best.gain_db2 = gain;
         best.power_dbm = p;
       }
+      if (!(bound > best.gain_db2))
+        return;
     }
   };
   // Coarse pass on every other cell, then the best one's neighbourhood at full resolution and 1 dB steps.
